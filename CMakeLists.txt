@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(sliderlab VERSION 0.1.0 LANGUAGES CXX)
+
+option(SLIDERLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(SLIDERLAB_TESTS "Build the tests" ON)
+option(SLIDERLAB_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Bullet in double precision; Debian's BulletConfig.cmake is broken, pkg-config is not.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_library(sliderlab_warnings INTERFACE)
+target_compile_options(sliderlab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wconversion -Wno-sign-conversion
+                       # GCC 12 reports std::string operator+ falsely (GCC bug 105329)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(SLIDERLAB_WERROR)
+  target_compile_options(sliderlab_warnings INTERFACE -Werror)
+endif()
+
+# One library per folder of src/, sources picked up by name so a new block is one file.
+function(sliderlab_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cc)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE sliderlab_warnings PUBLIC ${ARGN})
+endfunction()
+
+sliderlab_library(sliderlab_control src/control Eigen3::Eigen)
+sliderlab_library(sliderlab_friction src/friction)
+sliderlab_library(sliderlab_sim src/sim sliderlab_control sliderlab_friction PkgConfig::BULLET)
+sliderlab_library(sliderlab_scenario src/scenario sliderlab_sim Boost::program_options)
+sliderlab_library(sliderlab_report src/report sliderlab_sim nlohmann_json::nlohmann_json)
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
+file(GLOB cli_sources CONFIGURE_DEPENDS src/cli/*.cc)
+add_executable(sliderlab ${cli_sources})
+target_include_directories(sliderlab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sliderlab PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report)
+if(TARGET sliderlab_render)
+  target_link_libraries(sliderlab PRIVATE sliderlab_render)
+  target_compile_definitions(sliderlab PRIVATE SLIDERLAB_HAVE_RENDER=1)
+endif()
+
+if(SLIDERLAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SLIDERLAB_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(source ${bench_sources})
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(${stem} ${source})
+  target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
+                        benchmark::benchmark benchmark::benchmark_main)
+  if(TARGET sliderlab_render)
+    target_link_libraries(${stem} PRIVATE sliderlab_render)
+  endif()
+  target_compile_definitions(${stem} PRIVATE SLIDERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,75 @@
+// Friction force laws behind one interface, applied by the rig's friction hook.
+//
+//   (v, F_applied, t, dt) -> [friction model] -> F     body: M v' = F_applied - F
+//
+// F opposes motion: F > 0 decelerates a body moving in +x. The hook calls force() once
+// per tick; dynamic models advance their own state there.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace sliderlab::friction {
+
+struct FrictionInput {
+  double t = 0;              // s
+  double v = 0;              // body velocity at the start of the tick, m/s
+  double applied_force = 0;  // every other force on the body over this tick, N
+  double mass = 1;           // kg
+  double dt = 1e-3;          // tick, s
+};
+
+class FrictionModel {
+ public:
+  virtual ~FrictionModel() = default;
+  // friction force over this tick, N; called exactly once per tick
+  virtual double force(const FrictionInput& input) = 0;
+  // back to the state at t = 0 (parameters unchanged)
+  virtual void reset() {}
+};
+
+// A static law F(v, t) for v != 0 together with its break-away force F(0+, t).
+class StaticFrictionLaw {
+ public:
+  virtual ~StaticFrictionLaw() = default;
+  // kinetic friction at v != 0, sign included (odd in v for symmetric laws), N
+  virtual double kinetic(double v, double t) const = 0;
+  // the largest force friction holds a body at rest with, N (>= 0)
+  virtual double breakaway(double t) const = 0;
+  // the law's value at v = 0 as a naive sgn(0) = 0 simulation evaluates it, N
+  virtual double at_zero(double t) const {
+    (void)t;
+    return 0.0;
+  }
+};
+
+// How a static law behaves at zero speed.
+enum class ZeroSpeedMode {
+  naive,  // F = law(v) with sgn(0) = 0, as the thesis' MATLAB runs: chatters around v = 0
+  stick,  // at rest friction balances the applied force up to break-away: no creep
+};
+
+ZeroSpeedMode parse_zero_speed_mode(const std::string& text);  // throws std::invalid_argument
+std::string to_string(ZeroSpeedMode mode);
+
+// Wraps a static law with a zero-speed mode. In stick mode a tick counts as rest when
+// |v| < rest_band or the kinetic law would carry v through zero within the tick; then the
+// force that stops the body exactly, F_stick = M v/dt + F_applied, is applied if
+// |F_stick| <= break-away, else the kinetic law at 0+ in the direction of F_stick.
+class StaticFriction final : public FrictionModel {
+ public:
+  static constexpr double kDefaultRestBand = 1e-5;  // m/s
+
+  StaticFriction(std::unique_ptr<StaticFrictionLaw> law, ZeroSpeedMode mode,
+                 double rest_band = kDefaultRestBand);
+  double force(const FrictionInput& input) override;
+  const StaticFrictionLaw& law() const { return *law_; }
+  ZeroSpeedMode mode() const { return mode_; }
+
+ private:
+  std::unique_ptr<StaticFrictionLaw> law_;
+  ZeroSpeedMode mode_;
+  double rest_band_;
+};
+
+}  // namespace sliderlab::friction

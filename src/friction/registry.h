@@ -1,0 +1,54 @@
+// Friction models by name, each with its parameters (key, default, unit, meaning).
+//
+// A model is one file defining `ModelInfo <name>_model_info()` plus its name in the
+// SLIDERLAB_FRICTION_MODELS list of registry.cc.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "friction/coefficient.h"
+#include "friction/friction_model.h"
+
+namespace sliderlab::friction {
+
+struct ParameterSpec {
+  std::string key;  // under [friction], e.g. "a_c"
+  double default_value = 0;
+  std::string unit;
+  std::string meaning;
+  double minimum = -std::numeric_limits<double>::infinity();  // allowed range of a constant
+};
+
+// Parameter values of one model; missing keys take the spec's default.
+class ParameterValues {
+ public:
+  void set(const std::string& key, Coefficient value) { values_[key] = std::move(value); }
+  bool has(const std::string& key) const { return values_.count(key) > 0; }
+  const Coefficient& at(const std::string& key) const { return values_.at(key); }
+
+ private:
+  std::map<std::string, Coefficient> values_;
+};
+
+struct ModelInfo {
+  std::string name;
+  std::string summary;  // one line, with the thesis equation
+  std::vector<ParameterSpec> parameters;
+  bool static_law = true;  // false for models with their own state (no zero-speed mode)
+  std::function<std::unique_ptr<FrictionModel>(const ParameterValues&, ZeroSpeedMode)> make;
+};
+
+const std::vector<ModelInfo>& all_models();
+const ModelInfo* find_model(const std::string& name);  // nullptr when unknown
+std::string model_names();                             // "coulomb | thesis | ..."
+
+// Fills defaults for missing keys and builds the model; the caller has validated keys.
+std::unique_ptr<FrictionModel> make_model(const ModelInfo& info, ParameterValues values,
+                                          ZeroSpeedMode mode);
+
+}  // namespace sliderlab::friction
