@@ -4,6 +4,7 @@ project(sliderlab VERSION 0.1.0 LANGUAGES CXX)
 option(SLIDERLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(SLIDERLAB_TESTS "Build the tests" ON)
 option(SLIDERLAB_BENCH "Build the benchmarks" ON)
+option(SLIDERLAB_RENDER "Build the OSMesa renderer" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -37,12 +38,14 @@ function(sliderlab_library name folder)
 endfunction()
 
 sliderlab_library(sliderlab_control src/control Eigen3::Eigen)
-sliderlab_library(sliderlab_friction src/friction)
-sliderlab_library(sliderlab_sim src/sim sliderlab_control sliderlab_friction PkgConfig::BULLET)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+sliderlab_library(sliderlab_friction src/friction PkgConfig::MUPARSER)
+sliderlab_library(sliderlab_report src/report nlohmann_json::nlohmann_json)
+sliderlab_library(sliderlab_sim src/sim sliderlab_control sliderlab_friction sliderlab_report
+                  PkgConfig::BULLET)
 sliderlab_library(sliderlab_scenario src/scenario sliderlab_sim Boost::program_options)
-sliderlab_library(sliderlab_report src/report sliderlab_sim nlohmann_json::nlohmann_json)
 
-if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 

@@ -1,5 +1,8 @@
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+if(NOT TARGET sliderlab_render)
+  list(FILTER bench_sources EXCLUDE REGEX "render_bench")
+endif()
 foreach(source ${bench_sources})
   get_filename_component(stem ${source} NAME_WE)
   add_executable(${stem} ${source})

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev libboost-program-options-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
   ffmpeg gnuplot-nox clang-format
 )

@@ -12,6 +12,13 @@
 //   ramp disturbance            1 - T has a triple zero at 0
 //   sinusoidal disturbance wd   T(j wd) = 1
 // numQ has as many coefficients as there are conditions; denQ's roots are free.
+// T0 is affine in numQ, so every condition is one (or, at j wd, two) linear equations:
+// the derivative conditions come from the Taylor series of T0's basis functions times that
+// of e^{-Td s}, the sinusoid from the exact value at j wd. Since 1 - T0 = s((s+K) denQ -
+// numQ)/((s+K)^2 denQ), the root s = 0 cancels exactly: C0 = numT0 / ((s+K) denQ - numQ).
+// With no condition (Q = 0) the factor s + K cancels too: T0 = K/(s+K), C0 = K (3.26).
+// Ramp tracking (T0'(0) = 0) and constant rejection (T0'(0) = Td) conflict unless Td = 0,
+// where they coincide; either way the system is singular and the design throws.
 #pragma once
 
 #include <optional>
@@ -29,9 +36,12 @@ struct DesignObjective {
   std::optional<double> reject_sine_frequency;  // wd, rad/s
 
   // '+'-joined terms: step | ramp | constant_disturbance | ramp_disturbance |
-  // sine_disturbance (needs wd); "step" alone is plain step tracking.
+  // sine_disturbance (needs wd > 0); "step" alone is plain step tracking. "ramp" is ramp
+  // tracking and implies nothing else; ramp_disturbance implies constant_disturbance (a
+  // triple zero contains the double one). wd is ignored without sine_disturbance.
   // Throws std::invalid_argument naming the bad term.
   static DesignObjective parse(const std::string& text, std::optional<double> wd);
+  // canonical '+'-joined text that parse() reads back ("step" when nothing is set)
   std::string to_string() const;
   int condition_count() const;  // interpolation conditions beyond T(0) = 1
 };
@@ -56,10 +66,70 @@ struct LoopDesign {
   TransferFunction T0;  // delay-free closed loop; T = T0 e^{-Td s}
   double delay = 0;
   std::vector<InterpolationResidual> residuals;
+  // Delay-free inner loop the conditions were imposed through: 1 for the integrator plant,
+  // T0v for design_position_loop_true_plant. The conditions hold for T0 * inner * e^{-Td s}.
+  TransferFunction inner = TransferFunction::gain(1.0);
 };
 
 // Throws std::invalid_argument on an unsolvable or ill-posed spec (K <= 0, wrong number
-// of free poles, unstable denQ, ...).
+// of free poles, unstable denQ, conflicting or dependent conditions, non-finite numbers).
 LoopDesign design_loop(const LoopDesignSpec& spec);
+
+// Position loop designed against its true plant P(s) = T0v(s) e^{-Td s}/s instead of the
+// ideal integrator (the thesis assumes T0v = 1 when it designs C0p).
+//
+// Derivation: factor T0v/s over stable functions as N = T0v/(s+K), D = s/(s+K). N(0) = 1/K,
+// so X = K solves the Bezout identity at D's zero, and Y = (1 - N X)/D = 1 + K (1 - T0v)/s
+// is stable and proper because T0v(0) = 1. All stabilising controllers of the delay-free
+// plant give the closed loop
+//   N (X + D Q) = T0v(s) * (K (s+K) denQ + s numQ) / ((s+K)^2 denQ) = T0v(s) * T0(s),
+// i.e. the same T0 family as for the integrator, multiplied by T0v. So the true-plant design
+// only changes which Q is chosen: the conditions are imposed on T = T0v T0 e^{-Td s}
+// (e.g. constant disturbance: T0'(0) = Td - T0v'(0) instead of Td). The returned C0 =
+// s T0/(1 - T0) plugs unchanged into C_p = C0/(1 + C0 (1 - T0v e^{-Td s})/s), whose closed
+// loop is T0 T0v e^{-Td s}; the classical Smith predictor with model T0v/s and internal
+// controller s T0/(1 - T0v T0) gives the same loop. Step-only (Q = 0) and ramp tracking
+// with a ramp-designed velocity loop (T0v'(0) = 0) reproduce the thesis' design exactly.
+// T0v must be proper, stable and have T0v(0) = 1. The result's T0 is the position factor
+// (inner = T0v); its residuals are those of the full loop T0 T0v e^{-Td s}.
+LoopDesign design_position_loop_true_plant(const LoopDesignSpec& spec, const TransferFunction& T0v);
+
+// Response of the position p (m) to a unit step force disturbance d at t = 0 in the cascade
+// M v' = u(t - Td) + d, p' = v, with C_v and C_p in the Smith structures above:
+//   p/d = (1 - T0v e^{-Td s}) (1 - T0p T0v e^{-Td s}) / (M s^2).
+// Computed exactly at the grid points t_k = k dt (matrix exponential of each rational term;
+// dt is rounded so that Td is a whole number of steps).
+struct StepDisturbanceResponse {
+  double dt = 0;                   // s
+  std::vector<double> position;    // p(k dt), m
+  double peak = 0;                 // max |p|, m
+  double peak_time = 0;            // s
+  double iae = 0;                  // integral of |p| over the horizon, m s
+  double ise = 0;                  // integral of p^2 over the horizon, m^2 s
+  double integral = 0;             // exact integral of p over [0, inf), m s; NaN if p does
+                                   // not decay (zero of (1-T_v)(1-T) at 0 of order < 3)
+  double final_value = 0;          // p at the horizon, m
+  int sensitivity_zero_order = 0;  // order of the zero of 1 - T0p T0v e^{-Td s} at s = 0
+};
+
+// velocity.T0 is T0v and position.T0 is T0p (from design_loop or the true-plant design);
+// both must carry the same delay. mass in kg, horizon and dt in s.
+StepDisturbanceResponse step_disturbance_response(const LoopDesign& velocity,
+                                                  const LoopDesign& position, double mass,
+                                                  double horizon, double dt);
+
+// The thesis' position design (ideal inner loop) against the true-plant one for the same
+// specs, with the step-disturbance response of each.
+struct PositionDesignComparison {
+  LoopDesign velocity;
+  LoopDesign ideal;       // design_loop(position)
+  LoopDesign true_plant;  // design_position_loop_true_plant(position, velocity.T0)
+  StepDisturbanceResponse ideal_response;
+  StepDisturbanceResponse true_plant_response;
+};
+
+PositionDesignComparison compare_position_designs(const LoopDesignSpec& velocity,
+                                                  const LoopDesignSpec& position, double mass,
+                                                  double horizon = 20.0, double dt = 1e-3);
 
 }  // namespace sliderlab::control

@@ -82,6 +82,13 @@ std::vector<std::complex<double>> Polynomial::roots() const {
   return result;
 }
 
+bool Polynomial::is_hurwitz() const {
+  if (is_zero()) return false;
+  for (const auto& r : roots())
+    if (!(r.real() < 0.0)) return false;
+  return true;
+}
+
 Polynomial Polynomial::operator+(const Polynomial& other) const {
   std::vector<double> sum(std::max(c_.size(), other.c_.size()), 0.0);
   for (size_t i = 0; i < c_.size(); ++i) sum[i] += c_[i];

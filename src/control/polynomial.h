@@ -33,6 +33,8 @@ class Polynomial {
   // Divides by s^k, dropping the k lowest coefficients (callers ensure they vanish).
   Polynomial shifted_down(int k) const;
   std::vector<std::complex<double>> roots() const;
+  // true when every root lies strictly in the open left half plane (constants count)
+  bool is_hurwitz() const;
 
   Polynomial operator+(const Polynomial& other) const;
   Polynomial operator-(const Polynomial& other) const;

@@ -32,6 +32,10 @@ struct TransferFunction {
     return {num * other.num, den * other.den};
   }
 
+  // First `terms` Taylor coefficients at s = 0 (c[k] multiplies s^k).
+  // Throws std::domain_error when s = 0 is a pole.
+  std::vector<double> taylor(int terms) const;
+
   std::string to_string(int precision = 6) const;
 };
 
