@@ -21,7 +21,7 @@ class CoulombLaw final : public StaticFrictionLaw {
 ModelInfo coulomb_model_info() {
   return {"coulomb",
           "Coulomb (2.2): F = a_c sgn(v)",
-          {{"a_c", 5.0, "N", "Coulomb friction level", 0.0}},
+          {shared_parameter("a_c")},
           true,
           [](const ParameterValues& p, ZeroSpeedMode mode) -> std::unique_ptr<FrictionModel> {
             return std::make_unique<StaticFriction>(std::make_unique<CoulombLaw>(p.at("a_c")),

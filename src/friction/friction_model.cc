@@ -1,5 +1,6 @@
 #include "friction/friction_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +26,10 @@ double StaticFriction::force(const FrictionInput& in) {
     return in.v == 0.0 ? law_->at_zero(in.t) : law_->kinetic(in.v, in.t);
   }
   const double breakaway = law_->breakaway(in.t);
+  if (!std::isfinite(in.mass)) {
+    if (in.v != 0.0) return law_->kinetic(in.v, in.t);
+    return std::clamp(in.applied_force, -breakaway, breakaway);
+  }
   const double f_stick = in.mass * in.v / in.dt + in.applied_force;
   const bool in_band = std::abs(in.v) < rest_band_;
   if (!in_band) {

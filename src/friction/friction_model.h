@@ -11,6 +11,13 @@
 
 namespace sliderlab::friction {
 
+// One tick of the body, as the hook sees it before the tick. The body then integrates
+// semi-implicitly: v' = v + dt (applied_force - F)/mass, x' = x + dt v'.
+//
+// The stick rule and the dynamic models' implicit tick (implicit_tick.h) compute the force
+// the body will actually receive, so applied_force must be exactly the rest of this tick's
+// net force. mass = +infinity prescribes the motion: the body keeps v over the tick whatever the
+// force (a kinematic drive, used by the friction-curve sweeps).
 struct FrictionInput {
   double t = 0;              // s
   double v = 0;              // body velocity at the start of the tick, m/s
@@ -26,6 +33,12 @@ class FrictionModel {
   virtual double force(const FrictionInput& input) = 0;
   // back to the state at t = 0 (parameters unchanged)
   virtual void reset() {}
+  // displacement over which a dynamic model's force builds up from rest at time t (s), m;
+  // 0 for models without a pre-sliding regime
+  virtual double presliding_length(double t) const {
+    (void)t;
+    return 0.0;
+  }
 };
 
 // A static law F(v, t) for v != 0 together with its break-away force F(0+, t).
@@ -55,7 +68,10 @@ std::string to_string(ZeroSpeedMode mode);
 // Wraps a static law with a zero-speed mode. In stick mode a tick counts as rest when
 // |v| < rest_band or the kinetic law would carry v through zero within the tick; then the
 // force that stops the body exactly, F_stick = M v/dt + F_applied, is applied if
-// |F_stick| <= break-away, else the kinetic law at 0+ in the direction of F_stick.
+// |F_stick| <= break-away, else the kinetic law at 0+ in the direction of F_stick (so at
+// the break-away tick the kinetic level acts, not F_s: an O(dt) difference from (2.3)).
+// Under a kinematic drive (mass = infinity) the kinetic law applies at v != 0 and at v = 0
+// friction holds the applied force up to break-away.
 class StaticFriction final : public FrictionModel {
  public:
   static constexpr double kDefaultRestBand = 1e-5;  // m/s

@@ -43,6 +43,17 @@ struct ModelInfo {
   std::function<std::unique_ptr<FrictionModel>(const ParameterValues&, ZeroSpeedMode)> make;
 };
 
+// The spec of a key several models share, defined once so it means the same (and has the
+// same unit and default) in every model: a_c, F_s, F_v, v_s, delta, sigma0, sigma1, i.
+// Throws std::out_of_range for any other key.
+ParameterSpec shared_parameter(const std::string& key);
+
+// Checks a value against its spec; throws std::invalid_argument naming the key. A constant
+// must be >= spec.minimum. An expression is evaluated at every tick time a run of tick dt
+// (s) up to t_end (s) evaluates it, t = 0, dt, 2 dt, ... < t_end (at most 10^7 samples,
+// evenly spread beyond that), and every sample must be finite and >= spec.minimum.
+void check_parameter(const ParameterSpec& spec, const Coefficient& value, double t_end, double dt);
+
 const std::vector<ModelInfo>& all_models();
 const ModelInfo* find_model(const std::string& name);  // nullptr when unknown
 std::string model_names();                             // "coulomb | thesis | ..."

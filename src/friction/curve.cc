@@ -1,0 +1,133 @@
+#include "friction/curve.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace sliderlab::friction {
+namespace {
+
+constexpr double kInfiniteMass = std::numeric_limits<double>::infinity();
+constexpr double kSettleTolerance = 1e-14;  // relative change of F per tick
+constexpr int kSettleTicks = 3;
+constexpr int kMaxSettleTicks = 400;
+constexpr double kFirstTick = 1e-3;    // s
+constexpr double kLongestTick = 1e15;  // s; covers v down to ~1e-20 m/s at sigma0 ~ 1e6
+
+std::string number(double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+// writes next to the target and renames, so a reader never sees a half-written file
+void write_atomically(const std::string& path, const std::string& contents) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".partial");
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot open for writing");
+    out << contents;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error(path + ": write failed");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, target, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error(path + ": " + error.message());
+  }
+}
+
+}  // namespace
+
+double steady_state_force(FrictionModel& model, double v, double t) {
+  if (const auto* statics = dynamic_cast<const StaticFriction*>(&model))
+    return statics->law().kinetic(v, t);
+  model.reset();
+  FrictionInput in;
+  in.t = t;
+  in.v = v;
+  in.mass = kInfiniteMass;
+  in.dt = kFirstTick;
+  double previous = model.force(in);
+  int calm = 0;
+  for (int k = 0; k < kMaxSettleTicks; ++k) {
+    in.dt = std::min(2 * in.dt, kLongestTick);
+    const double f = model.force(in);
+    calm = std::abs(f - previous) <= kSettleTolerance * std::abs(f) ? calm + 1 : 0;
+    if (calm == kSettleTicks) return f;
+    previous = f;
+  }
+  throw std::runtime_error("friction at v = " + number(v) + " m/s did not settle");
+}
+
+std::vector<CurvePoint> steady_state_curve(FrictionModel& model, const CurveOptions& options) {
+  if (!(options.v_max > 0) || !std::isfinite(options.v_max) || options.points < 2)
+    throw std::invalid_argument("friction curve: needs v_max > 0 and at least 2 points");
+  std::vector<CurvePoint> curve;
+  curve.reserve(static_cast<std::size_t>(options.points));
+  const double last = options.points - 1;
+  for (int j = 0; j < options.points; ++j) {
+    const double v = options.v_max * (2.0 * j / last - 1.0);
+    if (v == 0.0) continue;
+    curve.push_back({v, steady_state_force(model, v, options.time)});
+  }
+  return curve;
+}
+
+std::vector<HysteresisPoint> presliding_hysteresis(FrictionModel& model,
+                                                   const HysteresisOptions& options) {
+  const double amplitude =
+      options.amplitude > 0 ? options.amplitude : 0.5 * model.presliding_length(options.time);
+  if (!(amplitude > 0) || !std::isfinite(amplitude))
+    throw std::invalid_argument(
+        "pre-sliding loop: the model has no pre-sliding regime; give an amplitude");
+  if (!(options.frequency > 0) || !(options.dt > 0) || options.cycles < 1)
+    throw std::invalid_argument("pre-sliding loop: needs frequency > 0, dt > 0, cycles >= 1");
+  const double duration = options.cycles * 2 * std::numbers::pi / options.frequency;
+  const auto ticks = static_cast<long>(std::ceil(duration / options.dt));
+  if (ticks > 100'000'000) throw std::invalid_argument("pre-sliding loop: too many ticks");
+
+  model.reset();
+  std::vector<HysteresisPoint> loop;
+  loop.reserve(static_cast<std::size_t>(ticks));
+  FrictionInput in;
+  in.mass = kInfiniteMass;
+  in.dt = options.dt;
+  double x = 0;
+  for (long k = 0; k < ticks; ++k) {
+    const double tick = static_cast<double>(k);
+    const double x_next = amplitude * std::sin(options.frequency * (tick + 1) * options.dt);
+    in.t = options.time + tick * options.dt;
+    in.v = (x_next - x) / options.dt;
+    loop.push_back({x_next, model.force(in)});
+    x = x_next;
+  }
+  return loop;
+}
+
+void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve) {
+  std::string text = "v,F\n";
+  for (const CurvePoint& p : curve) text += number(p.v) + "," + number(p.force) + "\n";
+  write_atomically(path, text);
+}
+
+void write_hysteresis_csv(const std::string& path, const std::vector<HysteresisPoint>& loop) {
+  std::string text = "x,F\n";
+  for (const HysteresisPoint& p : loop) text += number(p.x) + "," + number(p.force) + "\n";
+  write_atomically(path, text);
+}
+
+}  // namespace sliderlab::friction

@@ -1,0 +1,62 @@
+// Friction curves of a model, as friction is identified on a rig:
+//
+//   steady-state curve   v held constant -> F once the model's state has settled  (Fig. 2.1)
+//   pre-sliding loop     x(t) = A sin(w t), A below the sliding range -> (x, F)
+//
+// Both drive the model kinematically (FrictionInput::mass = infinity), through force().
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "friction/friction_model.h"
+
+namespace sliderlab::friction {
+
+struct CurvePoint {
+  double v = 0;      // m/s
+  double force = 0;  // N
+};
+
+struct HysteresisPoint {
+  double x = 0;      // m
+  double force = 0;  // N
+};
+
+struct CurveOptions {
+  double v_max = 2.0;  // sweep over [-v_max, v_max], m/s
+  int points = 401;    // evenly spaced; v = 0 itself is left out (friction is set-valued there)
+  double time = 0;     // coefficients are taken at this time, s
+};
+
+// Steady-state friction F(v) at a constant velocity v (m/s) and coefficient time t (s).
+// Static laws (StaticFriction): the kinetic law. Other models: reset(), then v held over
+// ticks of doubling length (from 1 ms) until F changes by less than 1e-14 relative over
+// three ticks. The long ticks are valid because the dynamic models' updates are exact for a
+// constant v, whatever the tick. Throws std::runtime_error if F does not settle.
+double steady_state_force(FrictionModel& model, double v, double t = 0);
+
+std::vector<CurvePoint> steady_state_curve(FrictionModel& model, const CurveOptions& options = {});
+
+struct HysteresisOptions {
+  double amplitude = 0;                  // A, m; 0: half the model's presliding_length()
+  double frequency = 6.283185307179586;  // w, rad/s
+  int cycles = 2;                        // the first quarter cycle is the virgin curve from rest
+  double dt = 1e-3;                      // tick, s
+  double time = 0;                       // time of the first tick, s
+};
+
+// The pre-sliding loop: from reset(), x(t) = A sin(w t) imposed tick by tick (each tick
+// moves the body by exactly x(t_k+1) - x(t_k)); one point (x(t_k+1), F_k) per tick.
+// Throws std::invalid_argument when the amplitude is 0 and the model has no pre-sliding
+// regime, or options are out of range.
+std::vector<HysteresisPoint> presliding_hysteresis(FrictionModel& model,
+                                                   const HysteresisOptions& options = {});
+
+// CSV with header "v,F" (m/s, N), numbers in shortest round-trip form, written to a
+// temporary file and renamed into place. Throws std::runtime_error on failure.
+void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve);
+// CSV with header "x,F" (m, N), same conventions.
+void write_hysteresis_csv(const std::string& path, const std::vector<HysteresisPoint>& loop);
+
+}  // namespace sliderlab::friction
