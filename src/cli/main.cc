@@ -1,3 +1,40 @@
-int main() {
-  return 0;
+// sliderlab: observer-based friction cancellation under transport delay, simulated.
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/design_command.h"
+#include "cli/run_command.h"
+
+namespace {
+
+void print_help() {
+  std::cout
+      << "usage: sliderlab COMMAND [arguments]\n\n"
+         "commands:\n"
+         "  run SCENARIO      simulate one scenario headless (trace, metrics, plot)\n"
+         "  compare SCENARIO  no friction / uncompensated / compensated, side by side\n"
+         "  design SCENARIO   the loops' internal controllers, closed loops, poles, residuals\n"
+         "  keys              every scenario key with its default, unit and meaning\n"
+         "\n`sliderlab COMMAND --help` describes a command.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sliderlab::cli;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
+    print_help();
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "run") return run_main(args);
+  if (command == "compare") return compare_main(args);
+  if (command == "keys") return keys_main(args);
+  if (command == "design") return design_main(args);
+  std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";
+  return kExitBadInput;
 }

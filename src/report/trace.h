@@ -1,6 +1,7 @@
 // Time series of one run: one row per controller tick, SI units.
 //
-// Row k holds the state measured at t_k and the forces that act over [t_k, t_k + dt).
+// Row k holds the state measured at t_k and the forces that act over [t_k, t_k + dt),
+// for k = 0 .. duration/dt - 1.
 // The CSV form has a header row with the column names below, in this order.
 #pragma once
 

@@ -1,0 +1,76 @@
+#include "report/plot.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "report/process.h"
+
+namespace sliderlab::report {
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+bool plotting_available() {
+  return program_on_path("gnuplot");
+}
+
+void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
+                const std::filesystem::path& png) {
+  const std::filesystem::path partial =
+      png.parent_path() / ("." + png.filename().string() + ".partial");
+  const bool position = tracked == TrackedSignal::position;
+  std::ostringstream g;
+  g << "set terminal pngcairo size 1200,1000 font 'DejaVu Sans,10'\n"
+    << "set output " << quoted(partial.string()) << "\n"
+    << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
+    << "set multiplot layout 3,1 title " << quoted(title) << "\n";
+  struct Panel {
+    std::string ylabel;
+    std::string reference;  // drawn once, dashed ("" for none)
+    std::vector<std::string> columns;
+  };
+  std::vector<Panel> panels;
+  if (position) {
+    panels.push_back({"position (m)", "r_p", {"p"}});
+    panels.push_back({"velocity (m/s)", "", {"v"}});
+  } else {
+    panels.push_back({"velocity (m/s)", "r_v", {"v"}});
+    panels.push_back({"force command (N)", "", {"u"}});
+  }
+  panels.push_back({"friction (N)", "", {"F", "F_hat"}});
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const Panel& panel = panels[i];
+    g << "set ylabel " << quoted(panel.ylabel) << "\n"
+      << (i + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n") << "plot ";
+    std::string separator;
+    if (!panel.reference.empty()) {
+      g << quoted(cases.front().trace_csv.string()) << " using 't':'" << panel.reference
+        << "' with lines lw 1 dt 2 lc rgb 'black' title " << quoted(panel.reference);
+      separator = ", ";
+    }
+    for (const PlotCase& c : cases)
+      for (const std::string& column : panel.columns) {
+        g << separator << quoted(c.trace_csv.string()) << " using 't':'" << column
+          << "' with lines lw 2 title " << quoted(c.name + " " + column);
+        separator = ", ";
+      }
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  const int status = run_program({"gnuplot"}, g.str());
+  if (status != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
+                             ")");
+  }
+  std::filesystem::rename(partial, png);
+}
+
+}  // namespace sliderlab::report

@@ -1,0 +1,722 @@
+#include "scenario/scenario.h"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "control/design.h"
+#include "control/feedback_loop.h"
+#include "control/fixed_compensation.h"
+#include "control/friction_observer.h"
+#include "control/observer_function.h"
+#include "control/smith_position.h"
+#include "control/smith_velocity.h"
+
+namespace sliderlab::scenario {
+namespace po = boost::program_options;
+
+namespace {
+
+// where each key's value came from, for error messages
+class Sources {
+ public:
+  // sources are noted in precedence order, highest first
+  void note(const std::string& key, const std::string& source) {
+    if (std::find(order_.begin(), order_.end(), source) == order_.end()) order_.push_back(source);
+    sources_.emplace(key, source);
+  }
+  // 0 for the highest-precedence source; defaults rank last
+  size_t rank(const std::string& key) const {
+    const auto it = std::find(order_.begin(), order_.end(), of(key));
+    return static_cast<size_t>(it - order_.begin());
+  }
+  std::string of(const std::string& key) const {
+    const auto it = sources_.find(key);
+    return it == sources_.end() ? "default" : it->second;
+  }
+  bool given(const std::string& key) const { return sources_.count(key) > 0; }
+
+ private:
+  std::map<std::string, std::string> sources_;
+  std::vector<std::string> order_;
+};
+
+[[noreturn]] void fail(const Sources& sources, const std::string& key, const std::string& what) {
+  throw ScenarioError(sources.of(key) + ": " + key + ": " + what);
+}
+
+std::string format_number(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+double parse_number(const std::string& text, const std::string& key, const Sources& sources) {
+  double value = 0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (!text.empty() && *begin == '+') ++begin;
+  const auto result = std::from_chars(begin, end, value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end)
+    fail(sources, key, "'" + text + "' is not a number");
+  if (!std::isfinite(value)) fail(sources, key, "'" + text + "' is not a finite number");
+  return value;
+}
+
+bool parse_flag(const std::string& text, const std::string& key, const Sources& sources) {
+  if (text == "true" || text == "on" || text == "yes" || text == "1") return true;
+  if (text == "false" || text == "off" || text == "no" || text == "0") return false;
+  fail(sources, key, "'" + text + "' is not true or false");
+}
+
+enum class Kind { number, optional_number, text, flag };
+
+// One key bound to a Scenario field; defaults come from the field's initialiser.
+struct Binding {
+  std::string key;
+  Kind kind;
+  std::string unit;
+  std::string meaning;
+  std::function<void(Scenario&, const std::string&, const Sources&)> assign;
+  std::function<std::string(const Scenario&)> show;
+};
+
+Binding number(std::string key, double Scenario::*field, std::string unit, std::string meaning) {
+  auto k = key;
+  return {std::move(key),
+          Kind::number,
+          std::move(unit),
+          std::move(meaning),
+          [field, k](Scenario& s, const std::string& text, const Sources& src) {
+            s.*field = parse_number(text, k, src);
+          },
+          [field](const Scenario& s) { return format_number(s.*field); }};
+}
+
+template <typename Part>
+Binding number(std::string key, Part Scenario::*part, double Part::*field, std::string unit,
+               std::string meaning) {
+  auto k = key;
+  return {std::move(key),
+          Kind::number,
+          std::move(unit),
+          std::move(meaning),
+          [part, field, k](Scenario& s, const std::string& text, const Sources& src) {
+            s.*part.*field = parse_number(text, k, src);
+          },
+          [part, field](const Scenario& s) { return format_number(s.*part.*field); }};
+}
+
+Binding optional_number(std::string key, std::optional<double> Scenario::*field, std::string unit,
+                        std::string meaning) {
+  auto k = key;
+  return {std::move(key),
+          Kind::optional_number,
+          std::move(unit),
+          std::move(meaning),
+          [field, k](Scenario& s, const std::string& text, const Sources& src) {
+            s.*field = parse_number(text, k, src);
+          },
+          [field](const Scenario& s) {
+            return (s.*field) ? format_number(*(s.*field)) : std::string();
+          }};
+}
+
+Binding optional_number(std::string key, LoopSpec Scenario::*loop,
+                        std::optional<double> LoopSpec::*field, std::string unit,
+                        std::string meaning) {
+  auto k = key;
+  return {std::move(key),
+          Kind::optional_number,
+          std::move(unit),
+          std::move(meaning),
+          [loop, field, k](Scenario& s, const std::string& text, const Sources& src) {
+            s.*loop.*field = parse_number(text, k, src);
+          },
+          [loop, field](const Scenario& s) {
+            const auto& value = s.*loop.*field;
+            return value ? format_number(*value) : std::string();
+          }};
+}
+
+template <typename Part>
+Binding text(std::string key, Part Scenario::*part, std::string Part::*field, std::string unit,
+             std::string meaning) {
+  return {std::move(key),
+          Kind::text,
+          std::move(unit),
+          std::move(meaning),
+          [part, field](Scenario& s, const std::string& value, const Sources&) {
+            s.*part.*field = value;
+          },
+          [part, field](const Scenario& s) { return s.*part.*field; }};
+}
+
+Binding text(std::string key, std::string Scenario::*field, std::string unit, std::string meaning) {
+  return {std::move(key),
+          Kind::text,
+          std::move(unit),
+          std::move(meaning),
+          [field](Scenario& s, const std::string& value, const Sources&) { s.*field = value; },
+          [field](const Scenario& s) { return s.*field; }};
+}
+
+template <typename Part>
+Binding flag(std::string key, Part Scenario::*part, bool Part::*field, std::string meaning) {
+  auto k = key;
+  return {
+      std::move(key),
+      Kind::flag,
+      "",
+      std::move(meaning),
+      [part, field, k](Scenario& s, const std::string& value, const Sources& src) {
+        s.*part.*field = parse_flag(value, k, src);
+      },
+      [part, field](const Scenario& s) { return std::string(s.*part.*field ? "true" : "false"); }};
+}
+
+Binding flag(std::string key, bool Scenario::*field, std::string meaning) {
+  auto k = key;
+  return {std::move(key),
+          Kind::flag,
+          "",
+          std::move(meaning),
+          [field, k](Scenario& s, const std::string& value, const Sources& src) {
+            s.*field = parse_flag(value, k, src);
+          },
+          [field](const Scenario& s) { return std::string(s.*field ? "true" : "false"); }};
+}
+
+void add_signal(std::vector<Binding>& b, const std::string& section,
+                sim::SignalSpec Scenario::*signal, const std::string& unit,
+                const std::string& what) {
+  using S = sim::SignalSpec;
+  b.push_back(text(section + ".shape", signal, &S::shape, "", what + ": " + sim::Signal::shapes()));
+  b.push_back(number(section + ".amplitude", signal, &S::amplitude, unit, "amplitude"));
+  b.push_back(
+      number(section + ".offset", signal, &S::offset, unit, "value before start, added after"));
+  b.push_back(number(section + ".start", signal, &S::start, "s", "start time"));
+  b.push_back(number(section + ".slope", signal, &S::slope, unit + "/s", "ramp rate"));
+  b.push_back(number(section + ".period", signal, &S::period, "s", "triangle and square period"));
+  b.push_back(number(section + ".frequency", signal, &S::frequency, "rad/s", "sine frequency"));
+  b.push_back(number(section + ".phase", signal, &S::phase, "rad", "sine phase"));
+}
+
+void add_loop(std::vector<Binding>& b, const std::string& section, LoopSpec Scenario::*loop,
+              const std::string& what, bool outer) {
+  b.push_back(text(section + ".objective", loop, &LoopSpec::objective, "",
+                   what + " design objective: step | ramp | constant_disturbance | "
+                          "ramp_disturbance | sine_disturbance, joined by '+'"));
+  b.push_back(number(section + ".K", loop, &LoopSpec::K, "1/s",
+                     "double closed-loop pole at s = -K (pole placement)"));
+  b.push_back(optional_number(section + ".alpha4", loop, &LoopSpec::alpha4, "1/s",
+                              "free pole parameter of Q (alpha4)"));
+  b.push_back(optional_number(section + ".alpha5", loop, &LoopSpec::alpha5, "1/s^2",
+                              "free pole parameter of Q (alpha5)"));
+  b.push_back(optional_number(section + ".wd", loop, &LoopSpec::wd, "rad/s",
+                              "frequency of the sinusoidal disturbance to reject"));
+  if (outer)
+    b.push_back(text(section + ".plant", loop, &LoopSpec::plant, "",
+                     "plant the design assumes: integrator (the thesis) | velocity_loop "
+                     "(the true T0v e^{-Td s}/s)"));
+  b.push_back(number(section + ".P", loop, &LoopSpec::P, outer ? "1/s" : "1/s or N s/m",
+                     "p-p / pi-pi baseline: proportional gain"));
+  b.push_back(number(section + ".I", loop, &LoopSpec::I, outer ? "1/s^2" : "1/s^2 or N/m",
+                     "pi-pi baseline: integral gain"));
+  if (!outer)
+    b.push_back(flag(section + ".mass_normalised", loop, &LoopSpec::mass_normalised,
+                     "baseline force = M C(e) (gains on 1/s) rather than C(e) (gains on 1/(M s))"));
+}
+
+const std::vector<Binding>& bindings() {
+  static const std::vector<Binding> all = [] {
+    std::vector<Binding> b;
+    b.push_back(text("scenario.name", &Scenario::name, "", "short name, used for output folders"));
+    b.push_back(
+        text("scenario.description", &Scenario::description, "", "one line on the experiment"));
+    b.push_back({"scenario.rig", Kind::text, "path",
+                 "rig file ([plant], [friction]), relative to the scenario file", nullptr,
+                 [](const Scenario& s) { return s.rig_file.string(); }});
+    b.push_back(number("scenario.duration", &Scenario::duration, "s", "simulated time"));
+    b.push_back(number("scenario.dt", &Scenario::dt, "s", "tick of physics and controllers"));
+    b.push_back(number("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
+    b.push_back(number("plant.delay", &Scenario::delay, "s",
+                       "actuator transport delay Td (a whole number of ticks)"));
+    b.push_back(text("friction.model", &Scenario::friction_model, "",
+                     "friction model: " + friction::model_names()));
+    b.push_back(text("friction.zero_speed", &Scenario::zero_speed, "",
+                     "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
+    b.push_back(text("controller.type", &Scenario::controller_type, "",
+                     "smith (Smith-predictor cascade) | p-p | pi-pi (classical baselines) | "
+                     "open_loop (the [drive] force)"));
+    b.push_back(text("controller.mode", &Scenario::control_mode, "",
+                     "position (both loops) | velocity (velocity loop only)"));
+    b.push_back(optional_number("controller.model_mass", &Scenario::model_mass, "kg",
+                                "the controller's model of M (default: plant.mass)"));
+    b.push_back(optional_number("controller.model_delay", &Scenario::model_delay, "s",
+                                "the controller's model of Td (default: plant.delay)"));
+    add_loop(b, "velocity_loop", &Scenario::velocity_loop, "velocity loop", false);
+    add_loop(b, "position_loop", &Scenario::position_loop, "position loop", true);
+    b.push_back(
+        flag("observer.enabled", &Scenario::observer_enabled, "estimate friction and cancel it"));
+    b.push_back(text("observer.type", &Scenario::observer_type, "",
+                     "adaptive (the observer) | fixed (identified law, section 4.10)"));
+    b.push_back(number("observer.fixed_error", &Scenario::fixed_error, "",
+                       "fixed compensation's relative identification error (0.2 = +20 %)"));
+    b.push_back(text("observer.function", &Scenario::observer_function, "",
+                     "g(v): " + control::observer_function_names()));
+    b.push_back(number("observer.k", &Scenario::observer_k, "N s/m (power: N s^mu/m^mu)",
+                       "observer gain k"));
+    b.push_back(number("observer.mu", &Scenario::observer_mu, "", "exponent mu of k |v|^mu"));
+    b.push_back(number("observer.n", &Scenario::observer_n, "", "half exponent n of k v^(2n)"));
+    b.push_back(text("observer.input", &Scenario::observer_input, "",
+                     "force the observer integrates: delayed (u(t-Td), modified) | undelayed"));
+    b.push_back(text("observer.compensation", &Scenario::compensation, "",
+                     "where F_hat acts: command (with u, through the delay) | actuator"));
+    b.push_back(number("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
+                       "a_hat at t = 0"));
+    add_signal(b, "position_reference", &Scenario::position_reference, "m", "position demand r_p");
+    add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s",
+               "velocity demand r_v");
+    add_signal(b, "disturbance", &Scenario::disturbance, "N", "disturbance force d");
+    using D = sim::DriveSpec;
+    b.push_back(text("drive.signal", &Scenario::drive, &D::signal, "",
+                     "open-loop force: " + sim::OpenLoopDrive::signals()));
+    b.push_back(number("drive.amplitude", &Scenario::drive, &D::amplitude, "N",
+                       "constant level, ramp start level, sine amplitude"));
+    b.push_back(number("drive.rate", &Scenario::drive, &D::rate, "N/s", "ramp rate"));
+    b.push_back(
+        number("drive.frequency", &Scenario::drive, &D::frequency, "rad/s", "sine frequency"));
+    b.push_back(number("drive.start", &Scenario::drive, &D::start, "s",
+                       "the drive is zero before this time"));
+    b.push_back(number("initial.position", &Scenario::initial_position, "m", "p at t = 0"));
+    b.push_back(number("initial.velocity", &Scenario::initial_velocity, "m/s", "v at t = 0"));
+    b.push_back(number("limits.max_position", &Scenario::max_position, "m",
+                       "|p| beyond this stops the run as diverged"));
+    b.push_back(number("limits.max_velocity", &Scenario::max_velocity, "m/s",
+                       "|v| beyond this stops the run as diverged"));
+    return b;
+  }();
+  return all;
+}
+
+// friction keys: the union over models; a key means the same in every model using it
+std::map<std::string, friction::ParameterSpec> friction_keys() {
+  std::map<std::string, friction::ParameterSpec> keys;
+  for (const auto& model : friction::all_models())
+    for (const auto& spec : model.parameters) keys.emplace("friction." + spec.key, spec);
+  return keys;
+}
+
+// one instance for the program: parsed options keep a pointer to it
+const po::options_description& description() {
+  static const po::options_description d = [] {
+    po::options_description all;
+    for (const Binding& b : bindings()) all.add_options()(b.key.c_str(), po::value<std::string>());
+    for (const auto& [key, spec] : friction_keys())
+      all.add_options()(key.c_str(), po::value<std::string>());
+    return all;
+  }();
+  return d;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_key_message(std::string key) {
+  while (!key.empty() && key.front() == '-') key.erase(key.begin());
+  key = key.substr(0, key.find('='));
+  std::string best;
+  size_t best_distance = 4;
+  for (const auto& info : all_keys()) {
+    const size_t distance = edit_distance(key, info.key);
+    if (distance < best_distance) best_distance = distance, best = info.key;
+  }
+  return "unknown key '" + key + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
+}
+
+// parses one source, remembering which keys it gave
+po::parsed_options parse_source(const std::string& source, std::istream* file,
+                                const std::vector<std::string>* args, Sources& sources) {
+  const po::options_description& d = description();
+  try {
+    po::parsed_options parsed = file ? po::parse_config_file(*file, d, false)
+                                     : po::command_line_parser(*args)
+                                           .options(d)
+                                           .style(po::command_line_style::default_style &
+                                                  ~po::command_line_style::allow_guessing)
+                                           .run();
+    std::set<std::string> seen;
+    for (const auto& option : parsed.options) {
+      if (!option.position_key && option.string_key.empty()) continue;
+      if (option.position_key >= 0)
+        throw ScenarioError(source + ": unexpected argument '" +
+                            (option.value.empty() ? "" : option.value.front()) + "'");
+      if (!seen.insert(option.string_key).second)
+        throw ScenarioError(source + ": " + option.string_key + ": given more than once");
+      sources.note(option.string_key, source);
+    }
+    return parsed;
+  } catch (const po::unknown_option& e) {
+    throw ScenarioError(source + ": " + unknown_key_message(e.get_option_name()));
+  } catch (const po::error& e) {
+    throw ScenarioError(source + ": " + e.what());
+  }
+}
+
+po::parsed_options parse_file(const std::filesystem::path& path, const std::string& what,
+                              Sources& sources) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path.string() + ": cannot open " + what + " file");
+  return parse_source(path.string(), &in, nullptr, sources);
+}
+
+std::vector<std::string> overrides_as_args(const LoadOptions& options) {
+  std::vector<std::string> args;
+  for (const auto& [key, value] : options.overrides) args.push_back("--" + key + "=" + value);
+  return args;
+}
+
+void require(bool ok, const Sources& sources, const std::string& key, const std::string& what) {
+  if (!ok) fail(sources, key, what);
+}
+
+int whole_ticks(double seconds, double dt, const Sources& sources, const std::string& key) {
+  const double ticks = seconds / dt;
+  const double rounded = std::round(ticks);
+  if (std::abs(ticks - rounded) > 1e-9 * std::max(1.0, ticks))
+    fail(sources, key,
+         format_number(seconds) + " s is not a whole number of ticks of dt = " + format_number(dt) +
+             " s");
+  return static_cast<int>(rounded);
+}
+
+void validate_signal(const sim::SignalSpec& spec, const std::string& section,
+                     const Sources& sources) {
+  try {
+    sim::Signal signal(spec);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string key = what.rfind("period", 0) == 0 ? section + ".period" : section + ".shape";
+    fail(sources, key, what.substr(what.find(':') + 2));
+  }
+}
+
+control::LoopDesignSpec loop_spec(const LoopSpec& loop, double delay) {
+  control::LoopDesignSpec spec;
+  spec.K = loop.K;
+  spec.delay = delay;
+  spec.objective = control::DesignObjective::parse(loop.objective, loop.wd);
+  if (loop.alpha4) spec.q_denominator.push_back(*loop.alpha4);
+  if (loop.alpha5) spec.q_denominator.push_back(*loop.alpha5);
+  return spec;
+}
+
+std::vector<DesignedLoop> design_loops(const Scenario& s, const Sources& sources) {
+  const double delay = s.model_delay.value_or(s.delay);
+  std::vector<DesignedLoop> loops;
+  const auto add = [&](const std::string& loop, const LoopSpec& spec) {
+    try {
+      DesignedLoop designed{loop, loop_spec(spec, delay), {}};
+      designed.design =
+          loop == "position" && spec.plant == "velocity_loop"
+              ? control::design_position_loop_true_plant(designed.spec, loops.front().design.T0)
+              : control::design_loop(designed.spec);
+      loops.push_back(std::move(designed));
+    } catch (const std::invalid_argument& e) {
+      fail(sources, loop + "_loop.objective", e.what());
+    }
+  };
+  add("velocity", s.velocity_loop);
+  if (s.control_mode == "position") add("position", s.position_loop);
+  return loops;
+}
+
+void validate(Scenario& s, const Sources& src) {
+  require(s.duration > 0, src, "scenario.duration", "must be > 0");
+  require(s.dt > 0, src, "scenario.dt", "must be > 0");
+  require(s.dt <= s.duration, src, "scenario.dt", "must not exceed scenario.duration");
+  require(s.duration / s.dt <= 1e8, src, "scenario.duration",
+          "more than 1e8 ticks of dt; shorten the run or raise dt");
+  require(s.mass > 0, src, "plant.mass", "must be > 0 (got " + format_number(s.mass) + ")");
+  require(s.delay >= 0, src, "plant.delay", "must be >= 0 (got " + format_number(s.delay) + ")");
+  whole_ticks(s.delay, s.dt, src, "plant.delay");
+  if (s.model_mass) require(*s.model_mass > 0, src, "controller.model_mass", "must be > 0");
+  if (s.model_delay) {
+    require(*s.model_delay >= 0, src, "controller.model_delay", "must be >= 0");
+    whole_ticks(*s.model_delay, s.dt, src, "controller.model_delay");
+  }
+
+  const friction::ModelInfo* model = friction::find_model(s.friction_model);
+  require(model != nullptr, src, "friction.model",
+          "unknown model '" + s.friction_model + "' (" + friction::model_names() + ")");
+  try {
+    friction::parse_zero_speed_mode(s.zero_speed);
+  } catch (const std::invalid_argument& e) {
+    fail(src, "friction.zero_speed", e.what());
+  }
+  for (auto it = s.friction_parameters.begin(); it != s.friction_parameters.end();) {
+    const auto& [key, value] = *it;
+    const auto spec = std::find_if(model->parameters.begin(), model->parameters.end(),
+                                   [&](const auto& p) { return p.key == key; });
+    if (spec == model->parameters.end()) {
+      // a rig's parameters for its own model stay unused when a stronger source
+      // switches the model; given alongside the switch, or above it, they are a mistake
+      require(src.rank("friction." + key) > src.rank("friction.model"), src, "friction." + key,
+              "not a parameter of model '" + model->name + "'");
+      it = s.friction_parameters.erase(it);
+      continue;
+    }
+    ++it;
+    try {
+      const friction::Coefficient c = friction::Coefficient::parse(value);
+      if (c.is_constant())
+        require(c(0.0) >= spec->minimum, src, "friction." + key,
+                "must be >= " + format_number(spec->minimum) + " (got " + value + ")");
+    } catch (const std::invalid_argument& e) {
+      fail(src, "friction." + key, e.what());
+    }
+  }
+
+  require(s.controller_type == "smith" || s.controller_type == "p-p" ||
+              s.controller_type == "pi-pi" || s.controller_type == "open_loop",
+          src, "controller.type",
+          "unknown controller '" + s.controller_type + "' (smith | p-p | pi-pi | open_loop)");
+  try {
+    sim::OpenLoopDrive drive(s.drive);
+  } catch (const std::invalid_argument& e) {
+    fail(src, "drive.signal", e.what());
+  }
+  require(s.observer_type == "adaptive" || s.observer_type == "fixed", src, "observer.type",
+          "'" + s.observer_type + "' is not adaptive or fixed");
+  require(s.fixed_error > -1, src, "observer.fixed_error", "must be > -1");
+  if (s.observer_enabled && s.observer_type == "fixed")
+    require(model->static_law, src, "observer.type",
+            "fixed compensation needs a static friction model, not '" + model->name + "'");
+  require(s.control_mode == "position" || s.control_mode == "velocity", src, "controller.mode",
+          "'" + s.control_mode + "' is not position or velocity");
+  require(s.velocity_loop.K > 0, src, "velocity_loop.K", "must be > 0");
+  require(s.position_loop.K > 0, src, "position_loop.K", "must be > 0");
+  require(s.position_loop.plant == "integrator" || s.position_loop.plant == "velocity_loop", src,
+          "position_loop.plant",
+          "'" + s.position_loop.plant + "' is not integrator or velocity_loop");
+  if (s.controller_type == "smith") design_loops(s, src);
+
+  const auto* function = control::find_observer_function(s.observer_function);
+  require(function != nullptr, src, "observer.function",
+          "unknown function '" + s.observer_function + "' (" + control::observer_function_names() +
+              ")");
+  require(s.observer_k > 0, src, "observer.k", "must be > 0");
+  require(s.observer_mu > 0, src, "observer.mu", "must be > 0");
+  require(s.observer_n > 0, src, "observer.n", "must be > 0");
+  require(s.observer_input == "delayed" || s.observer_input == "undelayed", src, "observer.input",
+          "'" + s.observer_input + "' is not delayed or undelayed");
+  require(s.compensation == "command" || s.compensation == "actuator", src, "observer.compensation",
+          "'" + s.compensation + "' is not command or actuator");
+
+  validate_signal(s.position_reference, "position_reference", src);
+  validate_signal(s.velocity_reference, "velocity_reference", src);
+  validate_signal(s.disturbance, "disturbance", src);
+  require(s.max_position > 0, src, "limits.max_position", "must be > 0");
+  require(s.max_velocity > 0, src, "limits.max_velocity", "must be > 0");
+}
+
+std::string resolved_ini(const Scenario& s) {
+  std::ostringstream out;
+  std::string section;
+  const auto emit = [&](const std::string& key, const std::string& value) {
+    const std::string head = key.substr(0, key.find('.'));
+    if (head != section) {
+      out << (section.empty() ? "" : "\n") << "[" << head << "]\n";
+      section = head;
+    }
+    if (!value.empty()) out << key.substr(key.find('.') + 1) << " = " << value << "\n";
+  };
+  for (const Binding& b : bindings()) {
+    emit(b.key, b.show(s));
+    if (b.key == "friction.zero_speed") {
+      const auto* model = friction::find_model(s.friction_model);
+      for (const auto& spec : model->parameters) {
+        const auto it = s.friction_parameters.find(spec.key);
+        emit("friction." + spec.key,
+             it != s.friction_parameters.end() ? it->second : format_number(spec.default_value));
+      }
+    }
+  }
+  return out.str();
+}
+
+Scenario load_sources(std::istream* scenario_stream, const std::string& scenario_source,
+                      const std::filesystem::path& scenario_path, const LoadOptions& options) {
+  Sources sources;
+  po::variables_map vm;
+  const auto overrides = overrides_as_args(options);
+  po::store(parse_source(options.overrides_source, nullptr, &overrides, sources), vm);
+  po::store(parse_source("command line", nullptr, &options.command_line, sources), vm);
+  if (scenario_stream)
+    po::store(parse_source(scenario_source, scenario_stream, nullptr, sources), vm);
+
+  Scenario s;
+  s.file = scenario_path;
+  if (vm.count("scenario.rig")) {
+    const std::string rig = vm["scenario.rig"].as<std::string>();
+    const bool from_file = sources.of("scenario.rig") == scenario_source;
+    const std::filesystem::path base = from_file ? scenario_path.parent_path() : "";
+    s.rig_file = base / rig;
+    Sources rig_sources;
+    const auto parsed = parse_file(s.rig_file, "rig", rig_sources);
+    for (const auto& option : parsed.options) {
+      const std::string& key = option.string_key;
+      if (key.rfind("plant.", 0) != 0 && key.rfind("friction.", 0) != 0)
+        throw ScenarioError(s.rig_file.string() + ": " + key +
+                            ": a rig file sets only [plant] and [friction] keys");
+      sources.note(key, s.rig_file.string());
+    }
+    po::store(parsed, vm);
+  }
+
+  const auto friction = friction_keys();
+  for (const auto& [key, value] : vm) {
+    const std::string& text_value = value.as<std::string>();
+    if (friction.count(key)) {
+      s.friction_parameters[key.substr(std::string("friction.").size())] = text_value;
+      continue;
+    }
+    for (const Binding& b : bindings())
+      if (b.key == key && b.assign) b.assign(s, text_value, sources);
+  }
+  validate(s, sources);
+  s.resolved_ini = resolved_ini(s);
+  return s;
+}
+
+}  // namespace
+
+std::vector<KeyInfo> all_keys() {
+  std::vector<KeyInfo> keys;
+  const Scenario defaults;
+  for (const Binding& b : bindings()) {
+    keys.push_back({b.key, b.show(defaults), b.unit, b.meaning});
+    if (b.key == "friction.zero_speed") {
+      for (const auto& [key, spec] : friction_keys()) {
+        std::string used_by;
+        for (const auto& model : friction::all_models())
+          for (const auto& p : model.parameters)
+            if ("friction." + p.key == key) used_by += (used_by.empty() ? "" : ", ") + model.name;
+        keys.push_back({key, format_number(spec.default_value), spec.unit,
+                        spec.meaning + " (" + used_by + "); a number or an expression in t"});
+      }
+    }
+  }
+  return keys;
+}
+
+Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
+  std::ifstream in(file);
+  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
+  return load_sources(&in, file.string(), file, options);
+}
+
+Scenario load_text(const std::string& ini, const std::string& source_name,
+                   const LoadOptions& options) {
+  std::istringstream in(ini);
+  return load_sources(&in, source_name, std::filesystem::path(source_name), options);
+}
+
+std::vector<DesignedLoop> design_loops(const Scenario& scenario) {
+  return design_loops(scenario, Sources());
+}
+
+sim::SimulationSetup build_simulation(const Scenario& s) {
+  Sources none;
+  sim::SimulationSetup setup;
+  setup.rig.mass = s.mass;
+  setup.rig.dt = s.dt;
+  setup.rig.initial_position = s.initial_position;
+  setup.rig.initial_velocity = s.initial_velocity;
+  setup.delay_ticks = static_cast<int>(std::lround(s.delay / s.dt));
+  setup.duration = s.duration;
+
+  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
+  friction::ParameterValues values;
+  for (const auto& [key, text_value] : s.friction_parameters)
+    values.set(key, friction::Coefficient::parse(text_value));
+  setup.friction =
+      friction::make_model(model, values, friction::parse_zero_speed_mode(s.zero_speed));
+
+  const double model_mass = s.model_mass.value_or(s.mass);
+  const double model_delay = s.model_delay.value_or(s.delay);
+  const int model_ticks = static_cast<int>(std::lround(model_delay / s.dt));
+  const bool position_mode = s.control_mode == "position";
+  std::unique_ptr<control::LoopController> position_controller, velocity_controller;
+  if (s.controller_type == "open_loop") {
+    setup.controller = std::make_unique<sim::OpenLoopDrive>(s.drive);
+  } else if (s.controller_type == "smith") {
+    const std::vector<DesignedLoop> loops = design_loops(s, none);
+    const control::LoopDesign& velocity = loops.front().design;
+    velocity_controller = std::make_unique<control::SmithVelocityController>(
+        velocity.C0, model_mass, model_ticks, s.dt);
+    if (position_mode)
+      position_controller = std::make_unique<control::SmithPositionController>(
+          loops.back().design.C0, velocity.T0, model_ticks, s.dt);
+  } else {
+    const bool integral = s.controller_type == "pi-pi";
+    const auto gains = [&](const LoopSpec& loop) {
+      return control::FeedbackLoop::pi(loop.P, integral ? loop.I : 0.0);
+    };
+    velocity_controller = std::make_unique<control::FeedbackLoop>(
+        gains(s.velocity_loop), s.velocity_loop.mass_normalised ? model_mass : 1.0, s.dt);
+    if (position_mode)
+      position_controller =
+          std::make_unique<control::FeedbackLoop>(gains(s.position_loop), 1.0, s.dt);
+  }
+  if (!setup.controller)
+    setup.controller = std::make_unique<control::Cascade>(std::move(position_controller),
+                                                          std::move(velocity_controller));
+
+  if (s.observer_enabled && s.observer_type == "adaptive") {
+    control::ObserverFunctionParameters parameters{s.observer_k, s.observer_mu, s.observer_n};
+    setup.observer = std::make_unique<control::FrictionObserver>(
+        control::find_observer_function(s.observer_function)->make(parameters), model_mass, s.dt,
+        s.observer_initial_estimate);
+  } else if (s.observer_enabled) {
+    // the identified law is the rig's own, built a second time (it holds no state)
+    std::shared_ptr<friction::FrictionModel> identified =
+        friction::make_model(model, values, friction::ZeroSpeedMode::naive);
+    const auto* law = dynamic_cast<const friction::StaticFriction*>(identified.get());
+    setup.observer = std::make_unique<control::FixedCompensation>(
+        [identified, law](double v, double t) { return law->law().kinetic(v, t); }, s.fixed_error,
+        s.dt);
+  }
+  setup.compensate = s.observer_enabled;
+  setup.placement = s.compensation == "command" ? sim::CompensationPlacement::command
+                                                : sim::CompensationPlacement::actuator;
+  setup.observer_input =
+      s.observer_input == "delayed" ? sim::ObserverInput::delayed : sim::ObserverInput::undelayed;
+  setup.position_reference =
+      sim::Signal(s.control_mode == "position" ? s.position_reference : sim::SignalSpec{});
+  setup.velocity_reference = sim::Signal(s.velocity_reference);
+  setup.disturbance = sim::Signal(s.disturbance);
+  setup.max_position = s.max_position;
+  setup.max_velocity = s.max_velocity;
+  return setup;
+}
+
+}  // namespace sliderlab::scenario

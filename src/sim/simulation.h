@@ -1,0 +1,76 @@
+// The fixed-step loop: references -> cascade (+ observer) -> delayed actuator -> rig.
+//
+// Tick k at t_k = k dt: measure (p, v); the observer advances over the last tick; the
+// controller commands u_k; the actuator's delay line releases u_{k-N} (N = Td/dt) and
+// the compensation F_hat (through the delay with the command, or straight at the
+// actuator); the disturbance d(t_k) acts undelayed; the rig ticks with friction from
+// its hook. Plant: M v' = u(t-Td) + F_hat(t-Td) - F(v) + d(t).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "control/cascade.h"
+#include "control/delay_line.h"
+#include "control/friction_estimator.h"
+#include "report/trace.h"
+#include "sim/rig.h"
+#include "sim/signal.h"
+
+namespace sliderlab::sim {
+
+enum class CompensationPlacement {
+  command,   // F_hat joins the command before the delay (thesis, Fig. 1.1)
+  actuator,  // F_hat acts at the actuator, after the delay
+};
+
+enum class ObserverInput {
+  delayed,    // u(t - Td), the modified observer (Fig. 3.6)
+  undelayed,  // u(t), the original observer (Fig. 3.5)
+};
+
+struct SimulationSetup {
+  RigParameters rig;
+  int delay_ticks = 200;  // actuator's transport delay, ticks
+  double duration = 20;   // s
+  std::unique_ptr<friction::FrictionModel> friction;
+  std::unique_ptr<control::ForceController> controller;
+  std::unique_ptr<control::FrictionEstimator> observer;  // null: no estimate
+  bool compensate = true;  // apply F_hat (an observer without compensation only watches)
+  CompensationPlacement placement = CompensationPlacement::command;
+  ObserverInput observer_input = ObserverInput::delayed;
+  Signal position_reference;
+  Signal velocity_reference;
+  Signal disturbance;
+  double max_position = 1e3;  // |p| beyond this counts as divergence, m
+  double max_velocity = 1e3;  // m/s
+};
+
+struct RunResult {
+  report::Trace trace;
+  bool diverged = false;
+  std::string divergence;  // what left its bound, and when
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationSetup setup);
+  RunResult run();
+  // one tick; returns false once diverged (the row of the failing tick is recorded)
+  bool tick(report::Trace& trace);
+  long ticks_total() const { return ticks_total_; }
+
+ private:
+  SimulationSetup setup_;
+  std::unique_ptr<Rig> rig_;
+  control::DelayLine command_line_;
+  control::DelayLine compensation_line_;
+  long tick_ = 0;
+  long ticks_total_ = 0;
+  double last_u_ = 0;          // u_{k-1}
+  double last_u_delayed_ = 0;  // u_{k-1-N}
+  std::string divergence_;
+};
+
+}  // namespace sliderlab::sim

@@ -1,0 +1,155 @@
+// The sliderlab executable as a user meets it: exit codes, one-line errors, outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "report/trace.h"
+
+namespace sliderlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sliderlab_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // runs `sliderlab ARGS` from the source folder, capturing both streams
+  Result sliderlab(const std::string& args) {
+    const std::string command = "cd '" SLIDERLAB_SOURCE_DIR "' && '" SLIDERLAB_BINARY "' " + args +
+                                " >'" + (dir_ / "stdout").string() + "' 2>'" +
+                                (dir_ / "stderr").string() + "'";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
+            slurp(dir_ / "stderr")};
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  fs::path dir_;
+};
+
+const std::string kScenario = "scenarios/thesis/4_1_step.ini";
+
+TEST_F(Cli, RunWritesTraceMetricsAndScenarioRecord) {
+  const fs::path out = dir_ / "run";
+  const Result r = sliderlab("run " + kScenario + " --out '" + out.string() + "' --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("IAE"), std::string::npos);
+  const report::Trace trace = report::read_trace_csv(out / "trace.csv");
+  EXPECT_EQ(trace.rows.size(), 20000u);
+  EXPECT_NE(slurp(out / "metrics.json").find("\"diverged\": false"), std::string::npos);
+  EXPECT_NE(slurp(out / "scenario.ini").find("mass = 5"), std::string::npos);
+  const std::string header = slurp(out / "trace.csv").substr(0, 80);
+  EXPECT_EQ(header.rfind("t,r_p,r_v,v_ref,p,v,u,u_delayed,F,F_hat,a_hat,d", 0), 0u) << header;
+}
+
+TEST_F(Cli, SameScenarioGivesIdenticalBytes) {
+  ASSERT_EQ(sliderlab("run " + kScenario + " -q --no-plot --out '" + (dir_ / "a").string() + "'")
+                .exit_code,
+            0);
+  ASSERT_EQ(sliderlab("run " + kScenario + " -q --no-plot --out '" + (dir_ / "b").string() + "'")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(dir_ / "a/trace.csv"), slurp(dir_ / "b/trace.csv"));
+  EXPECT_EQ(slurp(dir_ / "a/metrics.json"), slurp(dir_ / "b/metrics.json"));
+}
+
+TEST_F(Cli, CompareRunsTheThreeCasesAndTabulatesThem) {
+  const fs::path out = dir_ / "cmp";
+  const Result r = sliderlab("compare " + kScenario + " --no-plot --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"no_friction", "uncompensated", "compensated"}) {
+    EXPECT_TRUE(fs::exists(out / name / "trace.csv")) << name;
+    EXPECT_NE(slurp(out / "comparison.md").find(std::string("| ") + name + " |"),
+              std::string::npos);
+  }
+  const std::string csv = slurp(out / "comparison.csv");
+  EXPECT_EQ(csv.rfind("case,iae,ise,settling_time_2pct", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+}
+
+TEST_F(Cli, BadInputGivesOneLineNamingFileAndKeyExitTwoAndNoOutput) {
+  struct Case {
+    std::string args;
+    std::string needle;
+  };
+  const fs::path bad = write("bad.ini", "[scenario]\nrig = " + std::string(SLIDERLAB_SOURCE_DIR) +
+                                            "/models/thesis_rig.ini\n[plant]\nmass = -5\n");
+  const fs::path unknown = write("unknown.ini", "[plant]\nmasss = 5\n");
+  const fs::path wrong_type = write("type.ini", "[observer]\nk = five\n");
+  const std::vector<Case> cases = {
+      {"run '" + unknown.string() + "'", unknown.string() + ": unknown key 'plant.masss'"},
+      {"run '" + wrong_type.string() + "'", wrong_type.string() + ": observer.k: 'five'"},
+      {"run '" + bad.string() + "'", "plant.mass: must be > 0"},
+      {"run " + kScenario + " --plant.delay=-0.2", "command line: plant.delay: must be >= 0"},
+      {"run " + kScenario + " --scenario.dt=0", "command line: scenario.dt: must be > 0"},
+      {"run " + kScenario + " --scenario.duration=inf", "scenario.duration: 'inf' is not a finite"},
+      {"run " + kScenario + " --plant.delay=0.0005", "not a whole number of ticks"},
+      {"run " + kScenario + " --no-such.key=1", "command line: unknown key 'no-such.key'"},
+      {"run missing.ini", "missing.ini: cannot open scenario file"},
+      {"run", "missing SCENARIO.ini"},
+      {"compare " + kScenario + " --cases=sideways", "--cases: unknown case 'sideways'"},
+      {"frobnicate", "unknown command 'frobnicate'"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir_ / "out";
+    const Result r = sliderlab(c.args + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+TEST_F(Cli, DivergingRunKeepsItsTraceAndExitsThree) {
+  // a predictor that ignores the 0.2 s delay with K Td = 2 > pi/2: the loop is unstable
+  const fs::path out = dir_ / "div";
+  const Result r = sliderlab("run " + kScenario + " --no-plot --out '" + out.string() +
+                             "' --controller.model_delay=0 --velocity_loop.K=10");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("DIVERGED"), std::string::npos);
+  const report::Trace trace = report::read_trace_csv(out / "trace.csv");
+  EXPECT_LT(trace.rows.size(), 20000u);
+  EXPECT_GT(trace.rows.size(), 1000u);
+  EXPECT_NE(slurp(out / "metrics.json").find("\"diverged\": true"), std::string::npos);
+  // nothing half-written is left behind
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+}
+
+TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
+  const Result r = sliderlab("keys");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("plant.mass"), std::string::npos);
+  EXPECT_NE(r.out.find("kg"), std::string::npos);
+  EXPECT_NE(r.out.find("observer.compensation"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sliderlab
