@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/analyze_command.h"
 #include "cli/design_command.h"
+#include "cli/friction_command.h"
 #include "cli/run_command.h"
 
 namespace {
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
   if (command == "compare") return compare_main(args);
   if (command == "keys") return keys_main(args);
   if (command == "design") return design_main(args);
+  if (command == "friction") return friction_main(args);
+  if (command == "analyze") return analyze_main(args);
   std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";
   return kExitBadInput;
 }

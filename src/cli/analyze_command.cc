@@ -1,0 +1,416 @@
+#include "cli/analyze_command.h"
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli/run_command.h"
+#include "control/analysis.h"
+#include "control/feedback_loop.h"
+#include "report/atomic_file.h"
+#include "report/process.h"
+#include "scenario/scenario.h"
+
+namespace sliderlab::cli {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using control::LoopAnalysis;
+using control::LoopModel;
+
+namespace {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string scenario;
+  std::string out;
+  bool plot = true;
+  bool json = false;
+  bool help = false;
+  std::vector<std::string> scenario_args;  // --section.key=value
+};
+
+po::options_description command_options() {
+  po::options_description d("analyze options");
+  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
+                                         "output folder (default out/<scenario.name>-analysis)")(
+      "no-plot", po::bool_switch(), "skip the gnuplot Nyquist figure")(
+      "json", po::bool_switch(), "print one JSON object per loop instead of text");
+  return d;
+}
+
+Options parse(const std::vector<std::string>& args) {
+  po::options_description d = command_options();
+  po::options_description positional_holder;
+  positional_holder.add_options()("scenario", po::value<std::string>());
+  po::options_description all;
+  all.add(d).add(positional_holder);
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  const po::parsed_options parsed =
+      po::command_line_parser(args)
+          .options(all)
+          .positional(positional)
+          .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
+          .allow_unregistered()
+          .run();
+  po::store(parsed, vm);
+  Options o;
+  if (vm.count("help")) {
+    o.help = true;
+    return o;
+  }
+  o.scenario_args = po::collect_unrecognized(parsed.options, po::exclude_positional);
+  if (!vm.count("scenario")) throw UsageError("missing SCENARIO.ini (see --help)");
+  o.scenario = vm["scenario"].as<std::string>();
+  if (vm.count("out")) o.out = vm["out"].as<std::string>();
+  o.plot = !vm["no-plot"].as<bool>();
+  o.json = vm["json"].as<bool>();
+  return o;
+}
+
+// A loop to report, with what its gain means for the critical-gain search.
+struct LoopReport {
+  LoopAnalysis analysis;
+  // classical baselines: the loop whose gain margin is the factor on this loop's gains
+  std::optional<LoopModel> gain_loop;
+  std::string gain_names;  // e.g. "Pv" or "Pv,Iv"
+  std::vector<double> gains;
+  // filled by critical_gain()
+  std::optional<double> critical_factor;
+  bool below_stable = false, above_stable = false;
+};
+
+void critical_gain(LoopReport& r) {
+  if (!r.gain_loop) return;
+  const control::Margins m = control::margins(r.gain_loop->loop());
+  const control::Verdict nominal = control::stability(*r.gain_loop, false);
+  // stable: the first crossing above the gain; unstable: the gain must drop to the one below
+  const double k = nominal.stable ? m.gain_margin : m.lower_gain_margin;
+  if (!std::isfinite(k) || k <= 0) return;
+  r.critical_factor = k;
+  r.below_stable = control::stability(r.gain_loop->with_gain(0.99 * k), false).stable;
+  r.above_stable = control::stability(r.gain_loop->with_gain(1.01 * k), false).stable;
+}
+
+std::string number(double x, int precision = 6) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::ostringstream out;
+  out.precision(precision);
+  out << x;
+  return out.str();
+}
+
+std::string root_text(std::complex<double> r) {
+  std::string text = number(r.real(), 6);
+  if (r.imag() != 0.0) text += " ± " + number(std::abs(r.imag()), 6) + "j";
+  return text;
+}
+
+void print_text(std::ostream& out, const LoopReport& r) {
+  const LoopAnalysis& a = r.analysis;
+  const control::Margins& m = a.margins;
+  const control::Verdict& v = a.verdict;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  out << a.model.name << " loop: " << a.model.description << "\n";
+  out << "  gain margin      ";
+  if (std::isfinite(m.gain_margin))
+    out << number(m.gain_margin) << " (" << number(20 * std::log10(m.gain_margin), 4)
+        << " dB) at w = " << number(m.phase_crossover_omega) << " rad/s\n";
+  else
+    out << "inf (no phase crossover with |L| < 1)\n";
+  if (m.lower_gain_margin > 0)
+    out << "  lower gain margin " << number(m.lower_gain_margin)
+        << " at w = " << number(m.lower_phase_crossover_omega)
+        << " rad/s (the loop needs at least this gain)\n";
+  out << "  phase margin     ";
+  if (std::isfinite(m.phase_margin))
+    out << number(m.phase_margin * kDeg, 5) << " deg (" << number(m.phase_margin)
+        << " rad) at w = " << number(m.gain_crossover_omega) << " rad/s\n";
+  else
+    out << "inf (no gain crossover)\n";
+  out << "  delay margin     " << number(m.delay_margin)
+      << " s of extra loop delay (phase margin / crossover frequency)\n";
+  out << "  closed loop      " << v.unstable_roots << " root(s) in the right half plane";
+  if (!v.axis_roots.empty()) {
+    out << ", on the imaginary axis at w =";
+    for (double w : v.axis_roots) out << " " << number(w);
+  }
+  out << "\n  rightmost roots ";
+  for (size_t i = 0; i < v.rightmost.roots.size(); ++i) {
+    out << " " << root_text(v.rightmost.roots[i]);
+    if (v.rightmost.multiplicity[i] > 1) out << " (x" << v.rightmost.multiplicity[i] << ")";
+    out << ";";
+  }
+  out << (v.rightmost.verified ? " (confirmed by the root count)" : " (unconfirmed)") << "\n";
+  out << "  Nyquist check    P = " << v.open_loop_unstable << " open-loop RHP pole(s), "
+      << v.origin_poles << " at s = 0, N = " << v.encirclements
+      << " clockwise encirclement(s) of -1: Z = " << v.nyquist_unstable
+      << (v.nyquist_agrees ? " (agrees)" : " (DISAGREES with the root count)") << "\n";
+  if (r.gain_loop) {
+    out << "  critical gain    ";
+    if (!r.critical_factor) {
+      out << "none: the loop stays stable for every larger gain\n";
+    } else {
+      const double k = *r.critical_factor;
+      std::string names = r.gain_names;
+      std::vector<std::string> parts;
+      for (size_t start = 0; start <= names.size();) {
+        const size_t comma = names.find(',', start);
+        parts.push_back(names.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      for (size_t i = 0; i < r.gains.size(); ++i)
+        out << (i ? ", " : "") << parts[i] << " = " << number(r.gains[i] * k, 7);
+      out << " (x" << number(k, 7) << ", other loop fixed"
+          << (r.gain_loop->name == "actuator" ? ", from L_u = C_v P (1 + C_p/s)" : "")
+          << "): x0.99 " << (r.below_stable ? "stable" : "unstable") << ", x1.01 "
+          << (r.above_stable ? "stable" : "unstable") << "\n";
+    }
+  }
+  out << "  verdict          " << (v.stable ? "stable" : "unstable") << "\n";
+}
+
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+nlohmann::json to_json(const LoopReport& r) {
+  const LoopAnalysis& a = r.analysis;
+  const control::Margins& m = a.margins;
+  const control::Verdict& v = a.verdict;
+  nlohmann::json roots = nlohmann::json::array();
+  for (const auto& root : v.rightmost.roots) roots.push_back({root.real(), root.imag()});
+  nlohmann::json j = {{"loop", a.model.name},
+                      {"gain_margin", finite_or_null(m.gain_margin)},
+                      {"phase_crossover_omega", finite_or_null(m.phase_crossover_omega)},
+                      {"lower_gain_margin", m.lower_gain_margin},
+                      {"phase_margin", finite_or_null(m.phase_margin)},
+                      {"gain_crossover_omega", finite_or_null(m.gain_crossover_omega)},
+                      {"delay_margin", finite_or_null(m.delay_margin)},
+                      {"unstable_roots", v.unstable_roots},
+                      {"axis_roots", v.axis_roots},
+                      {"rightmost_roots", roots},
+                      {"rightmost_verified", v.rightmost.verified},
+                      {"open_loop_unstable", v.open_loop_unstable},
+                      {"origin_poles", v.origin_poles},
+                      {"encirclements", v.encirclements},
+                      {"nyquist_agrees", v.nyquist_agrees},
+                      {"stable", v.stable},
+                      {"characteristic", a.model.characteristic().to_string(12)}};
+  if (r.critical_factor) {
+    nlohmann::json gains = nlohmann::json::object();
+    std::istringstream names(r.gain_names);
+    std::string name;
+    for (size_t i = 0; i < r.gains.size() && std::getline(names, name, ','); ++i)
+      gains[name] = r.gains[i] * *r.critical_factor;
+    j["critical"] = {{"factor", *r.critical_factor},
+                     {"gains", gains},
+                     {"stable_at_0.99", r.below_stable},
+                     {"stable_at_1.01", r.above_stable}};
+  }
+  return j;
+}
+
+std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
+  const control::PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
+                                  s.model_delay.value_or(s.delay)};
+  const bool position = s.control_mode == "position";
+  std::vector<LoopModel> models;
+  std::vector<LoopReport> reports;
+  if (s.controller_type == "smith") {
+    const auto loops = scenario::design_loops(s);
+    const control::LoopDesign& velocity = loops.front().design;
+    models.push_back(control::smith_velocity_loop(velocity.C0, plant));
+    if (position)
+      models.push_back(
+          control::smith_position_loop(loops.back().design.C0, velocity.C0, velocity.T0, plant));
+    for (const auto& m : models)
+      reports.push_back({control::analyze(m), {}, "", {}, {}, false, false});
+    return reports;
+  }
+  if (s.controller_type != "p-p" && s.controller_type != "pi-pi")
+    throw scenario::ScenarioError((s.file.empty() ? std::string("scenario") : s.file.string()) +
+                                  ": controller.type: '" + s.controller_type +
+                                  "' has no feedback loop to analyse (smith, p-p or pi-pi)");
+  const bool integral = s.controller_type == "pi-pi";
+  const auto controller = [&](const scenario::LoopSpec& loop) {
+    return control::FeedbackLoop::pi(loop.P, integral ? loop.I : 0.0);
+  };
+  const auto gains = [&](const scenario::LoopSpec& loop) {
+    return integral ? std::vector<double>{loop.P, loop.I} : std::vector<double>{loop.P};
+  };
+  const control::TransferFunction cv = controller(s.velocity_loop);
+  const double scale = s.velocity_loop.mass_normalised ? plant.model_mass : 1.0;
+  const LoopModel velocity = control::classical_velocity_loop(cv, scale, plant);
+  LoopReport v{control::analyze(velocity),
+               velocity,
+               integral ? "Pv,Iv" : "Pv",
+               gains(s.velocity_loop),
+               {},
+               false,
+               false};
+  if (!position) {
+    reports.push_back(std::move(v));
+  } else {
+    const control::TransferFunction cp = controller(s.position_loop);
+    v.gain_loop = control::classical_actuator_loop(cp, cv, scale, plant);
+    reports.push_back(std::move(v));
+    const LoopModel p = control::classical_position_loop(cp, cv, scale, plant);
+    reports.push_back({control::analyze(p),
+                       p,
+                       integral ? "Pp,Ip" : "Pp",
+                       gains(s.position_loop),
+                       {},
+                       false,
+                       false});
+  }
+  for (LoopReport& r : reports) critical_gain(r);
+  return reports;
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string nyquist_csv(const LoopAnalysis& a) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "omega,re,im\n";
+  for (const auto& p : a.nyquist)
+    out << p.omega << "," << p.value.real() << "," << p.value.imag() << "\n";
+  return out.str();
+}
+
+void plot_nyquist(const std::vector<std::pair<std::string, fs::path>>& curves,
+                  const std::string& title, const fs::path& png) {
+  const fs::path partial = png.parent_path() / ("." + png.filename().string() + ".partial");
+  std::ostringstream g;
+  g << "set terminal pngcairo noenhanced size 900,800 font 'DejaVu Sans,10'\n"
+    << "set output " << quoted(partial.string()) << "\n"
+    << "set datafile separator ','\nset grid\nset size ratio -1\n"
+    << "set xrange [-3:1.5]\nset yrange [-2.5:2.5]\n"
+    << "set xlabel 'Re L(jw)'\nset ylabel 'Im L(jw)'\n"
+    << "set title " << quoted(title) << "\nplot ";
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+  for (size_t i = 0; i < curves.size(); ++i) {
+    const std::string file = quoted(curves[i].second.string());
+    const std::string colour = colours[i % 4];
+    g << file << " using 2:3 every ::1 with lines lw 2 lc rgb '" << colour << "' title "
+      << quoted(curves[i].first + " (w > 0)") << ", " << file
+      << " using 2:(-$3) every ::1 with lines lw 1 dt 2 lc rgb '" << colour << "' notitle, ";
+  }
+  g << "'-' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title '-1'\n-1,0\ne\n";
+  const int status = report::run_program({"gnuplot"}, g.str());
+  if (status != 0) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
+                             ")");
+  }
+  fs::rename(partial, png);
+}
+
+}  // namespace
+
+int analyze_main(const std::vector<std::string>& args) {
+  Options options;
+  try {
+    options = parse(args);
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab analyze: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (options.help) {
+    std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
+                 "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
+                 "from the linear model with its exact delays (no friction, no observer).\n"
+                 "Writes OUT/nyquist_<loop>.csv, OUT/analysis.json and OUT/nyquist.png.\n\n"
+              << command_options() << "\nexit codes: 0 ok, 1 analysis failed, 2 bad input\n";
+    return kExitOk;
+  }
+
+  scenario::Scenario s;
+  std::vector<LoopReport> reports;
+  try {
+    scenario::LoadOptions load;
+    load.command_line = options.scenario_args;
+    s = scenario::load(options.scenario, load);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "sliderlab analyze: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    reports = analyze_scenario(s);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "sliderlab analyze: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab analyze: " << options.scenario << ": analysis failed: " << e.what()
+              << "\n";
+    return kExitFailure;
+  }
+
+  std::ostringstream text;
+  nlohmann::json all = nlohmann::json::array();
+  for (const LoopReport& r : reports) all.push_back(to_json(r));
+  if (options.json) {
+    for (const auto& j : all) text << j.dump() << "\n";
+  } else {
+    text << "scenario " << s.name << ": " << s.controller_type << ", " << s.control_mode
+         << " control, M = " << s.mass << " kg, Td = " << s.delay
+         << " s (model M = " << s.model_mass.value_or(s.mass)
+         << " kg, Td = " << s.model_delay.value_or(s.delay)
+         << " s); linear model, no friction, no observer\n";
+    for (const LoopReport& r : reports) print_text(text, r);
+    // the outermost loop's characteristic is the whole cascade's
+    text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")
+         << " (closed-loop modes of the " << reports.back().analysis.model.name << " loop)\n";
+  }
+
+  const fs::path dir =
+      options.out.empty() ? fs::path("out") / (s.name + "-analysis") : fs::path(options.out);
+  try {
+    fs::create_directories(dir);
+    std::vector<std::pair<std::string, fs::path>> curves;
+    for (const LoopReport& r : reports) {
+      const fs::path csv = dir / ("nyquist_" + r.analysis.model.name + ".csv");
+      report::write_file_atomically(csv, nyquist_csv(r.analysis));
+      curves.emplace_back(r.analysis.model.name, csv);
+      // the actuator loop of a cascade sets the velocity gain's critical value: keep its curve
+      if (r.gain_loop && r.gain_loop->name == "actuator") {
+        LoopAnalysis actuator;
+        actuator.model = *r.gain_loop;
+        const control::QuasiRational L = r.gain_loop->loop();
+        actuator.nyquist = control::nyquist_curve(L, 1e-3, control::frequency_range(L).omega_max);
+        report::write_file_atomically(dir / "nyquist_actuator.csv", nyquist_csv(actuator));
+        curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
+      }
+    }
+    report::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
+    if (options.plot && report::program_on_path("gnuplot"))
+      plot_nyquist(curves, "Nyquist: " + s.name, dir / "nyquist.png");
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab analyze: " << dir.string() << ": " << e.what() << "\n";
+    return kExitFailure;
+  }
+  std::cout << text.str();
+  if (!options.json) std::cout << "wrote " << dir.string() << "/\n";
+  return kExitOk;
+}
+
+}  // namespace sliderlab::cli
