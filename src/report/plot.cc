@@ -26,7 +26,7 @@ void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, Tr
       png.parent_path() / ("." + png.filename().string() + ".partial");
   const bool position = tracked == TrackedSignal::position;
   std::ostringstream g;
-  g << "set terminal pngcairo size 1200,1000 font 'DejaVu Sans,10'\n"
+  g << "set terminal pngcairo noenhanced size 1200,1000 font 'DejaVu Sans,10'\n"
     << "set output " << quoted(partial.string()) << "\n"
     << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
     << "set multiplot layout 3,1 title " << quoted(title) << "\n";

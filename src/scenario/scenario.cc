@@ -247,10 +247,15 @@ const std::vector<Binding>& bindings() {
     b.push_back(number("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
     b.push_back(number("plant.delay", &Scenario::delay, "s",
                        "actuator transport delay Td (a whole number of ticks)"));
+    b.push_back(number("plant.gravity", &Scenario::gravity, "m/s^2",
+                       "gravity, for the normal load M g of friction.given_as = coefficient"));
     b.push_back(text("friction.model", &Scenario::friction_model, "",
                      "friction model: " + friction::model_names()));
     b.push_back(text("friction.zero_speed", &Scenario::zero_speed, "",
                      "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
+    b.push_back(text("friction.given_as", &Scenario::friction_given_as, "",
+                     "force (parameters in N) | coefficient (force-like parameters per newton "
+                     "of normal load M g: F = mu N)"));
     b.push_back(text("controller.type", &Scenario::controller_type, "",
                      "smith (Smith-predictor cascade) | p-p | pi-pi (classical baselines) | "
                      "open_loop (the [drive] force)"));
@@ -485,15 +490,22 @@ void validate(Scenario& s, const Sources& src) {
       continue;
     }
     ++it;
+    friction::Coefficient c;
     try {
-      const friction::Coefficient c = friction::Coefficient::parse(value);
-      if (c.is_constant())
-        require(c(0.0) >= spec->minimum, src, "friction." + key,
-                "must be >= " + format_number(spec->minimum) + " (got " + value + ")");
+      c = friction::Coefficient::parse(value);
     } catch (const std::invalid_argument& e) {
       fail(src, "friction." + key, e.what());
     }
+    try {
+      // an expression is checked at every tick time of the run
+      friction::check_parameter(*spec, c, s.duration, s.dt);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(src.of("friction." + key) + ": " + e.what());
+    }
   }
+  require(s.friction_given_as == "force" || s.friction_given_as == "coefficient", src,
+          "friction.given_as", "'" + s.friction_given_as + "' is not force or coefficient");
+  require(s.gravity > 0, src, "plant.gravity", "must be > 0");
 
   require(s.controller_type == "smith" || s.controller_type == "p-p" ||
               s.controller_type == "pi-pi" || s.controller_type == "open_loop",
@@ -551,7 +563,7 @@ std::string resolved_ini(const Scenario& s) {
   };
   for (const Binding& b : bindings()) {
     emit(b.key, b.show(s));
-    if (b.key == "friction.zero_speed") {
+    if (b.key == "friction.given_as") {
       const auto* model = friction::find_model(s.friction_model);
       for (const auto& spec : model->parameters) {
         const auto it = s.friction_parameters.find(spec.key);
@@ -614,7 +626,7 @@ std::vector<KeyInfo> all_keys() {
   const Scenario defaults;
   for (const Binding& b : bindings()) {
     keys.push_back({b.key, b.show(defaults), b.unit, b.meaning});
-    if (b.key == "friction.zero_speed") {
+    if (b.key == "friction.given_as") {
       for (const auto& [key, spec] : friction_keys()) {
         std::string used_by;
         for (const auto& model : friction::all_models())
@@ -644,6 +656,29 @@ std::vector<DesignedLoop> design_loops(const Scenario& scenario) {
   return design_loops(scenario, Sources());
 }
 
+std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
+                                                             friction::ZeroSpeedMode mode) {
+  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
+  // coefficient form: force-like parameters are per newton of normal load N = M g
+  const double normal_load = s.friction_given_as == "coefficient" ? s.mass * s.gravity : 1.0;
+  friction::ParameterValues values;
+  for (const friction::ParameterSpec& spec : model.parameters) {
+    const auto given = s.friction_parameters.find(spec.key);
+    const std::string text =
+        given != s.friction_parameters.end() ? given->second : format_number(spec.default_value);
+    const bool force_like = spec.unit.find('N') != std::string::npos;
+    if (normal_load == 1.0 || !force_like) {
+      values.set(spec.key, friction::Coefficient::parse(text));
+      continue;
+    }
+    const friction::Coefficient c = friction::Coefficient::parse(text);
+    values.set(spec.key, c.is_constant() ? friction::Coefficient(c(0.0) * normal_load)
+                                         : friction::Coefficient::parse(
+                                               "(" + text + ")*" + format_number(normal_load)));
+  }
+  return friction::make_model(model, values, mode);
+}
+
 sim::SimulationSetup build_simulation(const Scenario& s) {
   Sources none;
   sim::SimulationSetup setup;
@@ -654,12 +689,7 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   setup.delay_ticks = static_cast<int>(std::lround(s.delay / s.dt));
   setup.duration = s.duration;
 
-  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
-  friction::ParameterValues values;
-  for (const auto& [key, text_value] : s.friction_parameters)
-    values.set(key, friction::Coefficient::parse(text_value));
-  setup.friction =
-      friction::make_model(model, values, friction::parse_zero_speed_mode(s.zero_speed));
+  setup.friction = make_friction_model(s, friction::parse_zero_speed_mode(s.zero_speed));
 
   const double model_mass = s.model_mass.value_or(s.mass);
   const double model_delay = s.model_delay.value_or(s.delay);
@@ -699,7 +729,7 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   } else if (s.observer_enabled) {
     // the identified law is the rig's own, built a second time (it holds no state)
     std::shared_ptr<friction::FrictionModel> identified =
-        friction::make_model(model, values, friction::ZeroSpeedMode::naive);
+        make_friction_model(s, friction::ZeroSpeedMode::naive);
     const auto* law = dynamic_cast<const friction::StaticFriction*>(identified.get());
     setup.observer = std::make_unique<control::FixedCompensation>(
         [identified, law](double v, double t) { return law->law().kinetic(v, t); }, s.fixed_error,

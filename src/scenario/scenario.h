@@ -53,11 +53,13 @@ struct Scenario {
   double duration = 20.0;          // s
   double dt = 1e-3;                // tick, s
 
-  double mass = 5.0;   // kg
-  double delay = 0.2;  // actuator transport delay, s
+  double mass = 5.0;      // kg
+  double delay = 0.2;     // actuator transport delay, s
+  double gravity = 9.81;  // m/s^2, for the normal load of coefficient-form friction
 
   std::string friction_model = "thesis";
-  std::string zero_speed = "naive";                        // naive | stick
+  std::string zero_speed = "naive";         // naive | stick
+  std::string friction_given_as = "force";  // force | coefficient (per newton of M g)
   std::map<std::string, std::string> friction_parameters;  // key -> text, as given
 
   std::string controller_type = "smith";  // smith | p-p | pi-pi | open_loop
@@ -122,6 +124,10 @@ struct DesignedLoop {
   control::LoopDesign design;
 };
 std::vector<DesignedLoop> design_loops(const Scenario& scenario);
+
+// The rig's friction model of a validated scenario, with its parameters in newtons.
+std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& scenario,
+                                                             friction::ZeroSpeedMode mode);
 
 // Builds the loop from a validated scenario; throws ScenarioError for a design that
 // cannot be made (naming the key).

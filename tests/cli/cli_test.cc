@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -141,6 +142,30 @@ TEST_F(Cli, DivergingRunKeepsItsTraceAndExitsThree) {
   // nothing half-written is left behind
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+}
+
+TEST_F(Cli, FrictionCommandWritesTheSteadyCurveAndForDynamicModelsTheLoop) {
+  const fs::path out = dir_ / "thesis";
+  ASSERT_EQ(sliderlab("friction models/thesis_rig.ini --no-plot --points 5 --v-max 1 --out '" +
+                      out.string() + "'")
+                .exit_code,
+            0);
+  // (4.1) at v = -1, -0.5, 0.5, 1: (5 + e^{-|v|} + |v|) sgn(v)
+  const std::string curve = slurp(out / "curve.csv");
+  EXPECT_EQ(curve.rfind("v,F\n", 0), 0u);
+  EXPECT_NE(curve.find("1," + std::to_string(6 + std::exp(-1.0)).substr(0, 6)), std::string::npos)
+      << curve;
+  EXPECT_FALSE(fs::exists(out / "hysteresis.csv"));
+  const fs::path lugre = dir_ / "lugre";
+  ASSERT_EQ(
+      sliderlab("friction models/lugre_rig.ini --no-plot --out '" + lugre.string() + "'").exit_code,
+      0);
+  EXPECT_EQ(slurp(lugre / "hysteresis.csv").rfind("x,F\n", 0), 0u);
+  const Result bad = sliderlab("friction models/lugre_rig.ini --friction.sigma0=-1 --out '" +
+                               (dir_ / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("friction.sigma0"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {

@@ -1,0 +1,130 @@
+#include "cli/friction_command.h"
+
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli/run_command.h"
+#include "friction/curve.h"
+#include "report/plot.h"
+#include "report/process.h"
+#include "scenario/scenario.h"
+
+namespace sliderlab::cli {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  std::string rig;
+  std::string out;
+  double v_max = 2.0;
+  int points = 401;
+  bool plot = true;
+  std::vector<std::string> keys;
+};
+
+void plot_friction(const fs::path& out, const std::string& title, bool hysteresis) {
+  const fs::path png = out / "friction.png";
+  const fs::path partial = out / ".friction.png.partial";
+  std::ostringstream g;
+  g << "set terminal pngcairo noenhanced size 1200," << (hysteresis ? 900 : 500)
+    << " font 'DejaVu Sans,10'\nset output '" << partial.string() << "'\n"
+    << "set datafile separator ','\nset grid\nset key off\n";
+  if (hysteresis)
+    g << "set multiplot layout 2,1 title '" << title << "'\n";
+  else
+    g << "set title '" << title << "'\n";
+  g << "set xlabel 'v (m/s)'\nset ylabel 'F (N)'\n"
+    << "plot '" << (out / "curve.csv").string() << "' using 1:2 skip 1 with lines lw 2\n";
+  if (hysteresis)
+    g << "set xlabel 'x (m)'\nset ylabel 'F (N)'\nset title 'pre-sliding hysteresis'\n"
+      << "plot '" << (out / "hysteresis.csv").string() << "' using 1:2 skip 1 with lines lw 2\n"
+      << "unset multiplot\n";
+  if (report::run_program({"gnuplot"}, g.str()) != 0) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw std::runtime_error(png.string() + ": gnuplot failed");
+  }
+  fs::rename(partial, png);
+}
+
+}  // namespace
+
+int friction_main(const std::vector<std::string>& args) {
+  Options o;
+  po::options_description d("friction options");
+  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
+                                         "output folder (default out/<rig>-friction)")(
+      "v-max", po::value<double>(&o.v_max)->default_value(2.0), "sweep |v| up to this, m/s")(
+      "points", po::value<int>(&o.points)->default_value(401), "points of the sweep")(
+      "no-plot", po::bool_switch(), "skip friction.png");
+  po::options_description hidden;
+  hidden.add_options()("rig", po::value<std::string>());
+  po::options_description all;
+  all.add(d).add(hidden);
+  po::positional_options_description positional;
+  positional.add("rig", 1);
+  scenario::Scenario rig;
+  try {
+    po::variables_map vm;
+    const auto parsed =
+        po::command_line_parser(args)
+            .options(all)
+            .positional(positional)
+            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
+            .allow_unregistered()
+            .run();
+    po::store(parsed, vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << "usage: sliderlab friction RIG.ini [options] [--friction.key=value ...]\n\n"
+                   "Sweeps the rig's friction over constant speeds (OUT/curve.csv, v,F) and,\n"
+                   "for dynamic models, its pre-sliding loop (OUT/hysteresis.csv, x,F).\n\n"
+                << d;
+      return kExitOk;
+    }
+    if (!vm.count("rig")) throw scenario::ScenarioError("missing RIG.ini (see --help)");
+    if (!(o.v_max > 0)) throw scenario::ScenarioError("command line: --v-max: must be > 0");
+    if (o.points < 2) throw scenario::ScenarioError("command line: --points: must be >= 2");
+    o.rig = vm["rig"].as<std::string>();
+    if (vm.count("out")) o.out = vm["out"].as<std::string>();
+    o.plot = !vm["no-plot"].as<bool>();
+    scenario::LoadOptions load;
+    load.command_line = po::collect_unrecognized(parsed.options, po::exclude_positional);
+    rig = scenario::load(o.rig, load);
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    const fs::path out = o.out.empty()
+                             ? fs::path("out") / (fs::path(o.rig).stem().string() + "-friction")
+                             : fs::path(o.out);
+    fs::create_directories(out);
+    const auto model = scenario::make_friction_model(rig, friction::ZeroSpeedMode::naive);
+    friction::CurveOptions curve_options;
+    curve_options.v_max = o.v_max;
+    curve_options.points = o.points;
+    friction::write_curve_csv((out / "curve.csv").string(),
+                              friction::steady_state_curve(*model, curve_options));
+    const bool dynamic =
+        !friction::find_model(rig.friction_model)->static_law && rig.friction_model != "none";
+    if (dynamic)
+      friction::write_hysteresis_csv((out / "hysteresis.csv").string(),
+                                     friction::presliding_hysteresis(*model));
+    if (o.plot && report::plotting_available())
+      plot_friction(out, rig.friction_model + " friction of " + fs::path(o.rig).filename().string(),
+                    dynamic);
+    std::cout << rig.friction_model << " friction: " << o.points << " speeds up to " << o.v_max
+              << " m/s" << (dynamic ? ", pre-sliding loop" : "") << " -> " << out.string() << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace sliderlab::cli
