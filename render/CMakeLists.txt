@@ -1,0 +1,15 @@
+# Off-screen rendering of traces: OSMesa (llvmpipe, no display), DejaVu text via stb_truetype,
+# PNG via libpng, mp4 via an ffmpeg child process.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
+file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(sliderlab_render STATIC ${render_sources})
+target_include_directories(sliderlab_render PUBLIC ${PROJECT_SOURCE_DIR})
+# never add -lGL here: linked together with OSMesa it renders nothing
+target_link_libraries(sliderlab_render
+  PUBLIC sliderlab_report
+  PRIVATE sliderlab_warnings PkgConfig::OSMESA PkgConfig::STB PNG::PNG Boost::program_options
+          Threads::Threads)

@@ -1,0 +1,315 @@
+// Frames are right, not just non-empty: the slider and the reference pointer stand where
+// the camera projection puts them, the HUD carries text, lanes differ exactly where their
+// traces differ, and rendering is deterministic. Frames are rendered in memory, headless.
+#include "render/frame_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+#include "render/trace_sample.h"
+#include "render_test_support.h"
+
+namespace sliderlab::render {
+namespace {
+
+using testing::kTraceStep;
+using testing::ramp_trace;
+using testing::three_lanes;
+
+constexpr double kPixelTolerance = 2.0;  // px, between a drawn edge and the projection
+constexpr int kColorTolerance = 12;      // per channel, within one flat-shaded face
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb at(const Image& image, int column, int row) {
+  const std::uint8_t* p = image.pixel(column, row);
+  return {p[0], p[1], p[2]};
+}
+
+bool near(const Rgb& a, const Rgb& b, int tolerance) {
+  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
+         std::abs(a.b - b.b) <= tolerance;
+}
+
+// The run of pixels in `row` around `column` whose colour is that of (column, row), as
+// [first, last]; its middle, (first + last + 1) / 2, is in image coordinates.
+struct PixelRun {
+  int first, last;
+  double middle() const { return 0.5 * (first + last + 1); }
+  int length() const { return last - first + 1; }
+};
+
+PixelRun run_around(const Image& image, int column, int row, int tolerance) {
+  const Rgb color = at(image, column, row);
+  PixelRun run{column, column};
+  while (run.first > 0 && near(at(image, run.first - 1, row), color, tolerance)) --run.first;
+  while (run.last + 1 < image.width && near(at(image, run.last + 1, row), color, tolerance))
+    ++run.last;
+  return run;
+}
+
+// Pixels that differ between two equal-sized rectangles of an image, beyond what a shift
+// of an edge by one pixel explains: the same geometry drawn at another place in the frame
+// may round an edge that falls on a pixel centre the other way.
+int differing_pixels(const Image& image, const PixelRect& a, const PixelRect& b) {
+  int count = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const Rgb wanted = at(image, b.x + x, b.y + y);
+      bool matched = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int column = std::clamp(x + dx, 0, a.width - 1);
+          const int row = std::clamp(y + dy, 0, a.height - 1);
+          matched = matched || near(at(image, a.x + column, a.y + row), wanted, 0);
+        }
+      if (!matched) ++count;
+    }
+  return count;
+}
+
+RenderOptions small_frames() {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  options.fps = 10;
+  options.png = false;
+  options.video = false;
+  return options;
+}
+
+class FrameRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    lanes_ = new std::vector<Lane>(three_lanes());
+    renderer_ = new FrameRenderer(*lanes_, small_frames());
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete lanes_;
+  }
+  static std::vector<Lane>* lanes_;
+  static FrameRenderer* renderer_;
+};
+
+std::vector<Lane>* FrameRendererTest::lanes_ = nullptr;
+FrameRenderer* FrameRendererTest::renderer_ = nullptr;
+
+TEST_F(FrameRendererTest, SliderStandsWhereTheProjectionPutsItsPosition) {
+  const SceneLayout& layout = renderer_->layout();
+  Image image;
+  for (const double t : {0.3, 1.0, 1.7}) {
+    renderer_->render(t, image);
+    for (int lane = 0; lane < 3; ++lane) {
+      const report::TraceRow now = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t);
+      ASSERT_GT(std::abs(now.p - now.r_p), 2 * layout.props().slider_width)
+          << "the ghost would cover the slider";
+      const ImagePoint centre = layout.project(lane, layout.slider_front_center(now.p));
+      const int column = static_cast<int>(centre.x);
+      const int row = static_cast<int>(centre.y);
+      const Rgb face = at(image, column, row);
+      // the slider is orange: red well above green, green well above blue
+      EXPECT_GT(face.r, face.g + 30) << "t=" << t << " lane " << lane;
+      EXPECT_GT(face.g, face.b + 30) << "t=" << t << " lane " << lane;
+      const PixelRun run = run_around(image, column, row, kColorTolerance);
+      EXPECT_NEAR(run.middle(), layout.slider_column(lane, now.p), kPixelTolerance)
+          << "t=" << t << " lane " << lane;
+      // and the run is the front face, not the face plus its side: its width matches too
+      const double half = 0.5 * layout.props().slider_width;
+      const double expected_width =
+          layout.slider_column(lane, now.p + half) - layout.slider_column(lane, now.p - half);
+      EXPECT_NEAR(run.length(), expected_width, kPixelTolerance) << "t=" << t << " lane " << lane;
+    }
+  }
+}
+
+TEST_F(FrameRendererTest, SliderMovesByTheProjectedDistance) {
+  // lane 0 ramps at 0.4 m/s: its slider moves right by the projection of that distance
+  const SceneLayout& layout = renderer_->layout();
+  Image early;
+  Image late;
+  renderer_->render(0.5, early);
+  renderer_->render(1.5, late);
+  const auto column_of = [&](const Image& image, double p) {
+    const ImagePoint centre = layout.project(0, layout.slider_front_center(p));
+    return run_around(image, static_cast<int>(centre.x), static_cast<int>(centre.y),
+                      kColorTolerance)
+        .middle();
+  };
+  const double moved = column_of(late, 0.6) - column_of(early, 0.2);
+  EXPECT_NEAR(moved, layout.slider_column(0, 0.6) - layout.slider_column(0, 0.2), kPixelTolerance);
+  EXPECT_GT(moved, 100) << "0.4 m should span a good part of a 640 px frame";
+}
+
+TEST_F(FrameRendererTest, ReferencePointerStandsAtTheReference) {
+  const SceneLayout& layout = renderer_->layout();
+  Image image;
+  for (const double t : {0.3, 1.0, 1.7}) {
+    renderer_->render(t, image);
+    for (int lane = 0; lane < 3; ++lane) {
+      const double r_p = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t).r_p;
+      const ImagePoint centre = layout.project(lane, layout.pointer_center(r_p));
+      const int column = static_cast<int>(centre.x);
+      const int row = static_cast<int>(centre.y);
+      const Rgb pointer = at(image, column, row);
+      // the ghost is cyan, drawn unlit
+      EXPECT_GT(pointer.b, 200) << "t=" << t << " lane " << lane;
+      EXPECT_GT(pointer.g, 180) << "t=" << t << " lane " << lane;
+      EXPECT_LT(pointer.r, 100) << "t=" << t << " lane " << lane;
+      const PixelRun run = run_around(image, column, row, 4);
+      EXPECT_NEAR(run.middle(), centre.x, kPixelTolerance) << "t=" << t << " lane " << lane;
+    }
+  }
+}
+
+TEST_F(FrameRendererTest, HudCarriesText) {
+  const SceneLayout& layout = renderer_->layout();
+  Image image;
+  renderer_->render(1.0, image);
+  for (int lane = 0; lane < 3; ++lane) {
+    const PixelRect hud = layout.hud_rect(lane);
+    const Rgb panel = at(image, hud.x + 1, hud.y + 1);
+    int ink = 0;
+    for (int y = 0; y < hud.height; ++y)
+      for (int x = 0; x < hud.width; ++x)
+        if (!near(at(image, hud.x + x, hud.y + y), panel, 40)) ++ink;
+    // six lines of text: a few percent of the panel, far from blank and far from full
+    EXPECT_GT(ink, hud.width * hud.height / 50) << "lane " << lane;
+    EXPECT_LT(ink, hud.width * hud.height / 2) << "lane " << lane;
+  }
+  // the time line changes with time
+  Image later;
+  renderer_->render(1.5, later);
+  const PixelRect hud = layout.hud_rect(0);
+  int changed = 0;
+  for (int y = 0; y < hud.height; ++y)
+    for (int x = 0; x < hud.width; ++x)
+      if (!near(at(image, hud.x + x, hud.y + y), at(later, hud.x + x, hud.y + y), 0)) ++changed;
+  EXPECT_GT(changed, 10);
+}
+
+TEST_F(FrameRendererTest, LanesDifferWhereTracesDiffer) {
+  const SceneLayout& layout = renderer_->layout();
+  Image image;
+  renderer_->render(1.0, image);
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      EXPECT_GT(differing_pixels(image, layout.scene_rect(a), layout.scene_rect(b)), 200)
+          << "scenes of lanes " << a << " and " << b;
+      EXPECT_GT(
+          differing_pixels(image, layout.position_chart_rect(a), layout.position_chart_rect(b)), 50)
+          << "position charts of lanes " << a << " and " << b;
+    }
+  // no_friction and compensated share r_p but not F: their friction charts differ
+  EXPECT_GT(differing_pixels(image, layout.friction_chart_rect(0), layout.friction_chart_rect(2)),
+            50);
+}
+
+TEST(FrameRenderer, LanesWithEqualTracesLookEqual) {
+  const report::Trace same = ramp_trace(0.1, 0.2, 0.7, 0, 6, 3);
+  const std::vector<Lane> lanes = {
+      {"case", ramp_trace(0.5, -0.2, 0.1, 0, 6, 5)}, {"case", same}, {"case", same}};
+  FrameRenderer renderer(lanes, small_frames());
+  Image image;
+  renderer.render(0.9, image);
+  const SceneLayout& layout = renderer.layout();
+  // a handful of edge pixels of slanted slivers may round apart; a real difference is
+  // hundreds of pixels
+  EXPECT_LE(differing_pixels(image, layout.lane_rect(1), layout.lane_rect(2)), 20);
+  EXPECT_GT(differing_pixels(image, layout.scene_rect(0), layout.scene_rect(1)), 200);
+}
+
+TEST(FrameRenderer, RenderingIsDeterministic) {
+  const std::vector<Lane> lanes = three_lanes();
+  Image first;
+  Image second;
+  {
+    FrameRenderer renderer(lanes, small_frames());
+    renderer.render_frame(7, first);
+  }
+  FrameRenderer renderer(lanes, small_frames());
+  renderer.render_frame(3, second);  // a different frame in between must leave no trace
+  renderer.render_frame(7, second);
+  EXPECT_EQ(first.rgb, second.rgb);
+
+  // nor does another renderer drawing on the same thread in between
+  FrameRenderer other({{"other", ramp_trace(0.3, -0.1, 0.0, 0, 6, 1)}}, small_frames());
+  Image elsewhere;
+  other.render_frame(7, elsewhere);
+  renderer.render_frame(7, second);
+  EXPECT_EQ(first.rgb, second.rgb);
+  EXPECT_NE(first.rgb, elsewhere.rgb);
+}
+
+TEST(FrameRenderer, TimelineCoversStartToEndAtSpeedOverFps) {
+  RenderOptions options = small_frames();
+  options.fps = 10;
+  options.speed = 0.5;
+  options.start = 0.5;
+  options.end = 1.5;
+  const Timeline timeline = make_timeline(three_lanes(), options);
+  EXPECT_EQ(timeline.frames, 21);  // 1 s of sim time at 0.05 s per frame, both ends included
+  EXPECT_DOUBLE_EQ(timeline.time(20), 1.5);
+  options.end = -1;
+  options.speed = 2;
+  EXPECT_EQ(make_timeline(three_lanes(), options).frames, 8);  // 0.5 .. 1.9 s every 0.2 s
+}
+
+TEST(FrameRenderer, RejectsBadOptionsWithTheirNames) {
+  const auto message = [](RenderOptions options) {
+    try {
+      make_timeline(three_lanes(), options);
+    } catch (const std::runtime_error& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  RenderOptions options = small_frames();
+  options.fps = 0;
+  EXPECT_NE(message(options).find("fps"), std::string::npos);
+  options = small_frames();
+  options.start = 5;
+  EXPECT_NE(message(options).find("start"), std::string::npos);
+  options = small_frames();
+  options.width = 641;
+  options.video = true;
+  EXPECT_NE(message(options).find("even"), std::string::npos);
+  EXPECT_THROW(make_timeline({}, small_frames()), std::runtime_error);
+  EXPECT_THROW(make_timeline({{"empty", {}}}, small_frames()), std::runtime_error);
+}
+
+TEST(TraceSample, InterpolatesLinearlyAndHoldsTheEnds) {
+  const report::Trace trace = ramp_trace(0.1, 0.2, 0.7, -0.1, 6, 3);
+  const report::TraceRow middle = sample_at(trace, 0.505);
+  EXPECT_NEAR(middle.p, 0.1 + 0.2 * 0.505, 1e-12);
+  EXPECT_NEAR(middle.r_p, 0.7 - 0.1 * 0.505, 1e-12);
+  EXPECT_DOUBLE_EQ(middle.t, 0.505);
+  EXPECT_DOUBLE_EQ(sample_at(trace, -1).p, trace.rows.front().p);
+  EXPECT_DOUBLE_EQ(sample_at(trace, 99).p, trace.rows.back().p);
+  // u_delayed steps from 0 to 10 between the rows at 0.19 and 0.20 s
+  EXPECT_NEAR(sample_at(trace, 0.2 - 0.25 * kTraceStep).u_delayed, 7.5, 1e-9);
+}
+
+TEST(SceneLayout, ProjectionIsMonotoneAndLanesAreStacked) {
+  const SceneLayout layout(1280, 720, 3, 0, 1);
+  EXPECT_LT(layout.slider_column(0, 0.2), layout.slider_column(0, 0.8));
+  const double left = layout.slider_column(0, 0);
+  const double right = layout.slider_column(0, 1);
+  EXPECT_GT(left, 0);
+  EXPECT_LT(right, layout.scene_rect(0).width);
+  EXPECT_GT(right - left, 0.6 * layout.scene_rect(0).width) << "the travel fills the view";
+  // lanes share the camera, shifted down by a lane height
+  const ImagePoint top = layout.project(0, layout.slider_front_center(0.5));
+  const ImagePoint bottom = layout.project(2, layout.slider_front_center(0.5));
+  EXPECT_DOUBLE_EQ(bottom.x, top.x);
+  EXPECT_DOUBLE_EQ(bottom.y - top.y, 2 * layout.lane_rect(1).y);
+}
+
+}  // namespace
+}  // namespace sliderlab::render
