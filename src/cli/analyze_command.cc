@@ -15,6 +15,7 @@
 #include "control/feedback_loop.h"
 #include "report/atomic_file.h"
 #include "report/process.h"
+#include "scenario/loop_models.h"
 #include "scenario/scenario.h"
 
 namespace sliderlab::cli {
@@ -225,58 +226,34 @@ nlohmann::json to_json(const LoopReport& r) {
 }
 
 std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
-  const control::PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
-                                  s.model_delay.value_or(s.delay)};
-  const bool position = s.control_mode == "position";
-  std::vector<LoopModel> models;
+  const scenario::ScenarioLoops loops = scenario::loop_models(s);
   std::vector<LoopReport> reports;
   if (s.controller_type == "smith") {
-    const auto loops = scenario::design_loops(s);
-    const control::LoopDesign& velocity = loops.front().design;
-    models.push_back(control::smith_velocity_loop(velocity.C0, plant));
-    if (position)
-      models.push_back(
-          control::smith_position_loop(loops.back().design.C0, velocity.C0, velocity.T0, plant));
-    for (const auto& m : models)
-      reports.push_back({control::analyze(m), {}, "", {}, {}, false, false});
+    reports.push_back({control::analyze(loops.velocity), {}, "", {}, {}, false, false});
+    if (loops.position)
+      reports.push_back({control::analyze(*loops.position), {}, "", {}, {}, false, false});
     return reports;
   }
-  if (s.controller_type != "p-p" && s.controller_type != "pi-pi")
-    throw scenario::ScenarioError((s.file.empty() ? std::string("scenario") : s.file.string()) +
-                                  ": controller.type: '" + s.controller_type +
-                                  "' has no feedback loop to analyse (smith, p-p or pi-pi)");
   const bool integral = s.controller_type == "pi-pi";
-  const auto controller = [&](const scenario::LoopSpec& loop) {
-    return control::FeedbackLoop::pi(loop.P, integral ? loop.I : 0.0);
-  };
   const auto gains = [&](const scenario::LoopSpec& loop) {
     return integral ? std::vector<double>{loop.P, loop.I} : std::vector<double>{loop.P};
   };
-  const control::TransferFunction cv = controller(s.velocity_loop);
-  const double scale = s.velocity_loop.mass_normalised ? plant.model_mass : 1.0;
-  const LoopModel velocity = control::classical_velocity_loop(cv, scale, plant);
-  LoopReport v{control::analyze(velocity),
-               velocity,
-               integral ? "Pv,Iv" : "Pv",
-               gains(s.velocity_loop),
-               {},
-               false,
-               false};
-  if (!position) {
-    reports.push_back(std::move(v));
-  } else {
-    const control::TransferFunction cp = controller(s.position_loop);
-    v.gain_loop = control::classical_actuator_loop(cp, cv, scale, plant);
-    reports.push_back(std::move(v));
-    const LoopModel p = control::classical_position_loop(cp, cv, scale, plant);
-    reports.push_back({control::analyze(p),
-                       p,
+  // the velocity loop's critical gain is taken with the position loop closed around it
+  reports.push_back({control::analyze(loops.velocity),
+                     loops.actuator ? *loops.actuator : loops.velocity,
+                     integral ? "Pv,Iv" : "Pv",
+                     gains(s.velocity_loop),
+                     {},
+                     false,
+                     false});
+  if (loops.position)
+    reports.push_back({control::analyze(*loops.position),
+                       *loops.position,
                        integral ? "Pp,Ip" : "Pp",
                        gains(s.position_loop),
                        {},
                        false,
                        false});
-  }
   for (LoopReport& r : reports) critical_gain(r);
   return reports;
 }

@@ -8,6 +8,9 @@
 #include "cli/design_command.h"
 #include "cli/friction_command.h"
 #include "cli/run_command.h"
+#ifdef SLIDERLAB_HAVE_RENDER
+#include "render/render.h"
+#endif
 
 namespace {
 
@@ -39,6 +42,9 @@ int main(int argc, char** argv) {
   if (command == "design") return design_main(args);
   if (command == "friction") return friction_main(args);
   if (command == "analyze") return analyze_main(args);
+#ifdef SLIDERLAB_HAVE_RENDER
+  if (command == "render") return sliderlab::render::render_main(args);
+#endif
   std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";
   return kExitBadInput;
 }

@@ -175,8 +175,10 @@ void write_case(const CaseRun& run, const fs::path& dir, bool plot) {
   report::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
   report::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
   if (plot && report::plotting_available())
-    report::plot_cases({{run.name, dir / "trace.csv"}}, run.scenario.name + " (" + run.name + ")",
-                       tracked_signal(run.scenario), dir / "plot.png");
+    report::plot_cases(
+        {{run.name, dir / "trace.csv"}},
+        run.name.empty() ? run.scenario.name : run.scenario.name + " (" + run.name + ")",
+        tracked_signal(run.scenario), dir / "plot.png");
 }
 
 std::string seconds_or_dash(const std::optional<double>& t) {

@@ -57,7 +57,7 @@ void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, Tr
     for (const PlotCase& c : cases)
       for (const std::string& column : panel.columns) {
         g << separator << quoted(c.trace_csv.string()) << " using 't':'" << column
-          << "' with lines lw 2 title " << quoted(c.name + " " + column);
+          << "' with lines lw 2 title " << quoted(c.name.empty() ? column : c.name + " " + column);
         separator = ", ";
       }
     g << "\n";

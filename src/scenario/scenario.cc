@@ -16,6 +16,7 @@
 #include "control/observer_function.h"
 #include "control/smith_position.h"
 #include "control/smith_velocity.h"
+#include "scenario/loop_models.h"
 
 namespace sliderlab::scenario {
 namespace po = boost::program_options;
@@ -707,15 +708,11 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
       position_controller = std::make_unique<control::SmithPositionController>(
           loops.back().design.C0, velocity.T0, model_ticks, s.dt);
   } else {
-    const bool integral = s.controller_type == "pi-pi";
-    const auto gains = [&](const LoopSpec& loop) {
-      return control::FeedbackLoop::pi(loop.P, integral ? loop.I : 0.0);
-    };
     velocity_controller = std::make_unique<control::FeedbackLoop>(
-        gains(s.velocity_loop), s.velocity_loop.mass_normalised ? model_mass : 1.0, s.dt);
+        baseline_controller(s, s.velocity_loop), baseline_force_scale(s), s.dt);
     if (position_mode)
-      position_controller =
-          std::make_unique<control::FeedbackLoop>(gains(s.position_loop), 1.0, s.dt);
+      position_controller = std::make_unique<control::FeedbackLoop>(
+          baseline_controller(s, s.position_loop), 1.0, s.dt);
   }
   if (!setup.controller)
     setup.controller = std::make_unique<control::Cascade>(std::move(position_controller),

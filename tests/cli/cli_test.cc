@@ -168,6 +168,25 @@ TEST_F(Cli, FrictionCommandWritesTheSteadyCurveAndForDynamicModelsTheLoop) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+TEST_F(Cli, RunRenderWritesFramesAndAVideoOfTheRun) {
+  const fs::path out = dir_ / "rendered";
+  const Result r =
+      sliderlab("run " + kScenario + " --no-plot --scenario.duration=1 --render --out '" +
+                out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 1 s at 30 fps: frames at t = 0, 1/30, ..., up to the trace's last row (t = 0.999 s)
+  EXPECT_TRUE(fs::exists(out / "render/frame_000000.png"));
+  EXPECT_TRUE(fs::exists(out / "render/frame_000029.png"));
+  EXPECT_FALSE(fs::exists(out / "render/frame_000030.png"));
+  EXPECT_GT(fs::file_size(out / "render/video.mp4"), 1000u);
+  // and `sliderlab render` replays the same folder
+  const Result again =
+      sliderlab("render '" + out.string() + "' --no-video --width 320 --height 180 --out '" +
+                (dir_ / "again").string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(dir_ / "again/frame_000029.png"));
+}
+
 TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
   const Result r = sliderlab("keys");
   ASSERT_EQ(r.exit_code, 0);

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "control/feedback_loop.h"
+#include "scenario/loop_models.h"
 #include "test_support.h"
 
 namespace sliderlab {
@@ -188,36 +189,10 @@ TEST(Verdict, SmithPredictorStabilisesAnUnstableInternalController) {
 // ---------------------------------------------------------------------------------------
 // the scenario's loops, as `sliderlab analyze` builds them
 
-struct ScenarioLoops {
-  LoopModel velocity;
-  std::optional<LoopModel> position;
-  std::optional<LoopModel> actuator;  // baselines in position mode
-};
+using scenario::ScenarioLoops;
 
 ScenarioLoops loops_of(const scenario::Scenario& s) {
-  const PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
-                         s.model_delay.value_or(s.delay)};
-  const bool position = s.control_mode == "position";
-  if (s.controller_type == "smith") {
-    const auto designed = scenario::design_loops(s);
-    const control::LoopDesign& v = designed.front().design;
-    ScenarioLoops out{control::smith_velocity_loop(v.C0, plant), {}, {}};
-    if (position)
-      out.position = control::smith_position_loop(designed.back().design.C0, v.C0, v.T0, plant);
-    return out;
-  }
-  const bool integral = s.controller_type == "pi-pi";
-  const TransferFunction cv =
-      control::FeedbackLoop::pi(s.velocity_loop.P, integral ? s.velocity_loop.I : 0.0);
-  const TransferFunction cp =
-      control::FeedbackLoop::pi(s.position_loop.P, integral ? s.position_loop.I : 0.0);
-  const double scale = s.velocity_loop.mass_normalised ? plant.model_mass : 1.0;
-  ScenarioLoops out{control::classical_velocity_loop(cv, scale, plant), {}, {}};
-  if (position) {
-    out.position = control::classical_position_loop(cp, cv, scale, plant);
-    out.actuator = control::classical_actuator_loop(cp, cv, scale, plant);
-  }
-  return out;
+  return scenario::loop_models(s);
 }
 
 // whole-cascade verdict: the position loop's characteristic holds the velocity loop's

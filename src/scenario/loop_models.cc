@@ -1,0 +1,42 @@
+#include "scenario/loop_models.h"
+
+#include "control/feedback_loop.h"
+
+namespace sliderlab::scenario {
+
+control::TransferFunction baseline_controller(const Scenario& s, const LoopSpec& loop) {
+  return control::FeedbackLoop::pi(loop.P, s.controller_type == "pi-pi" ? loop.I : 0.0);
+}
+
+double baseline_force_scale(const Scenario& s) {
+  return s.velocity_loop.mass_normalised ? s.model_mass.value_or(s.mass) : 1.0;
+}
+
+ScenarioLoops loop_models(const Scenario& s) {
+  const control::PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
+                                  s.model_delay.value_or(s.delay)};
+  const bool position = s.control_mode == "position";
+  if (s.controller_type == "smith") {
+    const auto designed = design_loops(s);
+    const control::LoopDesign& v = designed.front().design;
+    ScenarioLoops loops{control::smith_velocity_loop(v.C0, plant), {}, {}};
+    if (position)
+      loops.position = control::smith_position_loop(designed.back().design.C0, v.C0, v.T0, plant);
+    return loops;
+  }
+  if (s.controller_type != "p-p" && s.controller_type != "pi-pi")
+    throw ScenarioError((s.file.empty() ? std::string("scenario") : s.file.string()) +
+                        ": controller.type: '" + s.controller_type +
+                        "' has no feedback loop to analyse (smith, p-p or pi-pi)");
+  const control::TransferFunction cv = baseline_controller(s, s.velocity_loop);
+  const double scale = baseline_force_scale(s);
+  ScenarioLoops loops{control::classical_velocity_loop(cv, scale, plant), {}, {}};
+  if (position) {
+    const control::TransferFunction cp = baseline_controller(s, s.position_loop);
+    loops.position = control::classical_position_loop(cp, cv, scale, plant);
+    loops.actuator = control::classical_actuator_loop(cp, cv, scale, plant);
+  }
+  return loops;
+}
+
+}  // namespace sliderlab::scenario
