@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli/command_line.h"
 #include "cli/run_command.h"
 #include "control/analysis.h"
 #include "control/feedback_loop.h"
@@ -51,30 +52,16 @@ po::options_description command_options() {
 }
 
 Options parse(const std::vector<std::string>& args) {
-  po::options_description d = command_options();
-  po::options_description positional_holder;
-  positional_holder.add_options()("scenario", po::value<std::string>());
-  po::options_description all;
-  all.add(d).add(positional_holder);
-  po::positional_options_description positional;
-  positional.add("scenario", 1);
-  po::variables_map vm;
-  const po::parsed_options parsed =
-      po::command_line_parser(args)
-          .options(all)
-          .positional(positional)
-          .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-          .allow_unregistered()
-          .run();
-  po::store(parsed, vm);
+  const CommandLine line = parse_command_line(args, command_options());
+  const po::variables_map& vm = line.options;
   Options o;
   if (vm.count("help")) {
     o.help = true;
     return o;
   }
-  o.scenario_args = po::collect_unrecognized(parsed.options, po::exclude_positional);
-  if (!vm.count("scenario")) throw UsageError("missing SCENARIO.ini (see --help)");
-  o.scenario = vm["scenario"].as<std::string>();
+  o.scenario_args = line.scenario_keys;
+  if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
+  o.scenario = *line.file;
   if (vm.count("out")) o.out = vm["out"].as<std::string>();
   o.plot = !vm["no-plot"].as<bool>();
   o.json = vm["json"].as<bool>();

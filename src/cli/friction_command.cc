@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/command_line.h"
 #include "cli/run_command.h"
 #include "friction/curve.h"
 #include "report/plot.h"
@@ -61,24 +62,10 @@ int friction_main(const std::vector<std::string>& args) {
       "v-max", po::value<double>(&o.v_max)->default_value(2.0), "sweep |v| up to this, m/s")(
       "points", po::value<int>(&o.points)->default_value(401), "points of the sweep")(
       "no-plot", po::bool_switch(), "skip friction.png");
-  po::options_description hidden;
-  hidden.add_options()("rig", po::value<std::string>());
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description positional;
-  positional.add("rig", 1);
   scenario::Scenario rig;
   try {
-    po::variables_map vm;
-    const auto parsed =
-        po::command_line_parser(args)
-            .options(all)
-            .positional(positional)
-            .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-            .allow_unregistered()
-            .run();
-    po::store(parsed, vm);
-    po::notify(vm);
+    const CommandLine line = parse_command_line(args, d);
+    const po::variables_map& vm = line.options;
     if (vm.count("help")) {
       std::cout << "usage: sliderlab friction RIG.ini [options] [--friction.key=value ...]\n\n"
                    "Sweeps the rig's friction over constant speeds (OUT/curve.csv, v,F) and,\n"
@@ -86,14 +73,14 @@ int friction_main(const std::vector<std::string>& args) {
                 << d;
       return kExitOk;
     }
-    if (!vm.count("rig")) throw scenario::ScenarioError("missing RIG.ini (see --help)");
+    if (!line.file) throw scenario::ScenarioError("missing RIG.ini (see --help)");
     if (!(o.v_max > 0)) throw scenario::ScenarioError("command line: --v-max: must be > 0");
     if (o.points < 2) throw scenario::ScenarioError("command line: --points: must be >= 2");
-    o.rig = vm["rig"].as<std::string>();
+    o.rig = *line.file;
     if (vm.count("out")) o.out = vm["out"].as<std::string>();
     o.plot = !vm["no-plot"].as<bool>();
     scenario::LoadOptions load;
-    load.command_line = po::collect_unrecognized(parsed.options, po::exclude_positional);
+    load.command_line = line.scenario_keys;
     rig = scenario::load(o.rig, load);
   } catch (const std::exception& e) {
     std::cerr << "sliderlab: " << e.what() << "\n";

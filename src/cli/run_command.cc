@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "cli/command_line.h"
 #include "report/atomic_file.h"
 #include "report/comparison.h"
 #include "report/metrics.h"
@@ -96,22 +97,8 @@ void print_usage(bool compare) {
 }
 
 CommonOptions parse_common(const std::vector<std::string>& args, bool compare) {
-  po::options_description d = command_options(compare);
-  po::options_description positional_holder;
-  positional_holder.add_options()("scenario", po::value<std::string>());
-  po::options_description all;
-  all.add(d).add(positional_holder);
-  po::positional_options_description positional;
-  positional.add("scenario", 1);
-  po::variables_map vm;
-  po::parsed_options parsed =
-      po::command_line_parser(args)
-          .options(all)
-          .positional(positional)
-          .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing)
-          .allow_unregistered()
-          .run();
-  po::store(parsed, vm);
+  const CommandLine line = parse_command_line(args, command_options(compare));
+  const po::variables_map& vm = line.options;
   CommonOptions options;
   if (vm.count("help")) {
     print_usage(compare);
@@ -119,9 +106,9 @@ CommonOptions parse_common(const std::vector<std::string>& args, bool compare) {
     options.out = "\x01help";
     return options;
   }
-  options.scenario_args = po::collect_unrecognized(parsed.options, po::include_positional);
-  if (!vm.count("scenario")) throw UsageError("missing SCENARIO.ini (see --help)");
-  options.scenario = vm["scenario"].as<std::string>();
+  options.scenario_args = line.scenario_keys;
+  if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
+  options.scenario = *line.file;
   if (vm.count("out")) options.out = vm["out"].as<std::string>();
   options.render = vm["render"].as<bool>();
   options.plot = !vm["no-plot"].as<bool>();

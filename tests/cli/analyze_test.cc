@@ -1,7 +1,6 @@
 // `sliderlab analyze` as a user meets it: margins on stdout, Nyquist CSVs, exit 2 on bad input
 // with nothing written.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,48 +9,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/cli_support.h"
+
 namespace sliderlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-class Analyze : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sliderlab_analyze_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    if (sliderlab("analyze --help").err.find("unknown command") != std::string::npos)
-      GTEST_SKIP() << "this sliderlab has no analyze command (dispatch missing in main.cc)";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // runs `sliderlab ARGS` from the source folder, capturing both streams
-  Result sliderlab(const std::string& args) {
-    const std::string command = "cd '" SLIDERLAB_SOURCE_DIR "' && '" SLIDERLAB_BINARY "' " + args +
-                                " >'" + (dir_ / "stdout").string() + "' 2>'" +
-                                (dir_ / "stderr").string() + "'";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
-            slurp(dir_ / "stderr")};
-  }
-  fs::path dir_;
-};
+using testing::slurp;
+using Result = testing::CommandResult;
+using Analyze = testing::CommandTest;
 
 TEST_F(Analyze, BaselineWritesNyquistCsvAndCriticalGains) {
   const fs::path out = dir_ / "pp";

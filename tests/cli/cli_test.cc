@@ -1,6 +1,5 @@
 // The sliderlab executable as a user meets it: exit codes, one-line errors, outputs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -8,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/cli_support.h"
 #include "report/trace.h"
 
 namespace sliderlab {
@@ -15,45 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sliderlab_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // runs `sliderlab ARGS` from the source folder, capturing both streams
-  Result sliderlab(const std::string& args) {
-    const std::string command = "cd '" SLIDERLAB_SOURCE_DIR "' && '" SLIDERLAB_BINARY "' " + args +
-                                " >'" + (dir_ / "stdout").string() + "' 2>'" +
-                                (dir_ / "stderr").string() + "'";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
-            slurp(dir_ / "stderr")};
-  }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  fs::path dir_;
-};
+using testing::slurp;
+using Result = testing::CommandResult;
+using Cli = testing::CommandTest;
 
 const std::string kScenario = "scenarios/thesis/4_1_step.ini";
 
