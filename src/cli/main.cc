@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "run") return run_main(args);
   if (command == "compare") return compare_main(args);
+  if (command == "sweep") return sweep_main(args);
   if (command == "keys") return keys_main(args);
   if (command == "design") return design_main(args);
   if (command == "friction") return friction_main(args);

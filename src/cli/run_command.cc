@@ -22,13 +22,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
+enum class Mode { run, compare, sweep };
+
+const char* mode_name(Mode mode) {
+  return mode == Mode::run ? "run" : mode == Mode::compare ? "compare" : "sweep";
+}
+
+// one axis of a sweep: a scenario key and the values it takes
+struct GridAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
 struct CommonOptions {
+  bool help = false;
   std::string scenario;
   std::string out;
   bool render = false;
   bool plot = true;
   bool quiet = false;
-  std::vector<std::string> cases;
+  bool traces = true;                      // sweep: keep every point's folder only on request
+  std::vector<std::string> cases;          // compare
+  std::vector<GridAxis> grid;              // sweep
   std::vector<std::string> scenario_args;  // --section.key=value
 };
 
@@ -67,67 +82,101 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-po::options_description command_options(bool compare) {
-  po::options_description d(compare ? "compare options" : "run options");
-  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
-                                         compare
-                                             ? "output folder (default out/<scenario.name>-compare)"
-                                             : "output folder (default out/<scenario.name>)")(
-      "render", po::bool_switch(), "render the run to PNG frames and an mp4 at the end")(
-      "no-plot", po::bool_switch(), "skip the gnuplot figure")("quiet,q", po::bool_switch(),
-                                                               "print nothing but errors");
-  if (compare)
+std::vector<std::string> split(const std::string& list, char separator) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t at = list.find(separator, start);
+    parts.push_back(list.substr(start, at - start));
+    if (at == std::string::npos) return parts;
+    start = at + 1;
+  }
+}
+
+po::options_description command_options(Mode mode) {
+  po::options_description d(std::string(mode_name(mode)) + " options");
+  const std::string out_default = std::string("output folder (default out/<scenario.name>") +
+                                  (mode == Mode::run ? "" : std::string("-") + mode_name(mode)) +
+                                  ")";
+  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(), out_default.c_str())(
+      "quiet,q", po::bool_switch(), "print nothing but errors");
+  if (mode != Mode::sweep)
+    d.add_options()("render", po::bool_switch(),
+                    "render the run to PNG frames and an mp4 at the end")(
+        "no-plot", po::bool_switch(), "skip the gnuplot figure");
+  if (mode == Mode::compare)
     d.add_options()("cases", po::value<std::string>(),
                     ("comma-separated cases (default no_friction,uncompensated,compensated); "
                      "known: " +
                      case_names())
                         .c_str());
+  if (mode == Mode::sweep)
+    d.add_options()("grid", po::value<std::vector<std::string>>(),
+                    "KEY=V1,V2,...: a scenario key and its values; repeat for more axes (every "
+                    "combination runs)")("traces", po::bool_switch(),
+                                         "keep every point's trace and metrics in OUT/point_NNN/");
   return d;
 }
 
-void print_usage(bool compare) {
-  std::cout << "usage: sliderlab " << (compare ? "compare" : "run")
-            << " SCENARIO.ini [options] [--section.key=value ...]\n\n"
-            << (compare ? "Runs the scenario once per case into OUT/<case>/ and writes "
-                          "OUT/comparison.csv and OUT/comparison.md.\n"
-                        : "Runs the scenario headless; writes OUT/trace.csv, OUT/metrics.json, "
-                          "OUT/scenario.ini (every key as used) and OUT/plot.png.\n")
-            << "Any scenario key can be set as --section.key=value (see `sliderlab keys`).\n\n"
-            << command_options(compare) << "\nexit codes: 0 ok, 2 bad input, 3 diverged\n";
+void print_usage(Mode mode) {
+  std::cout << "usage: sliderlab " << mode_name(mode) << " SCENARIO.ini [options]"
+            << (mode == Mode::sweep ? " --grid KEY=V1,V2,..." : "")
+            << " [--section.key=value ...]\n\n";
+  switch (mode) {
+    case Mode::run:
+      std::cout << "Runs the scenario headless; writes OUT/trace.csv, OUT/metrics.json, "
+                   "OUT/scenario.ini (every key as used) and OUT/plot.png.\n";
+      break;
+    case Mode::compare:
+      std::cout << "Runs the scenario once per case into OUT/<case>/ and writes "
+                   "OUT/comparison.csv and OUT/comparison.md.\n";
+      break;
+    case Mode::sweep:
+      std::cout << "Runs the scenario at every point of a grid of key values and writes the "
+                   "metrics of each point to OUT/sweep.csv and OUT/sweep.md.\n";
+      break;
+  }
+  std::cout << "Any scenario key can be set as --section.key=value (see `sliderlab keys`).\n\n"
+            << command_options(mode) << "\nexit codes: 0 ok, 2 bad input, 3 diverged\n";
 }
 
-CommonOptions parse_common(const std::vector<std::string>& args, bool compare) {
-  const CommandLine line = parse_command_line(args, command_options(compare));
+CommonOptions parse_common(const std::vector<std::string>& args, Mode mode) {
+  const CommandLine line = parse_command_line(args, command_options(mode));
   const po::variables_map& vm = line.options;
   CommonOptions options;
   if (vm.count("help")) {
-    print_usage(compare);
-    options.scenario.clear();
-    options.out = "\x01help";
+    options.help = true;
     return options;
   }
   options.scenario_args = line.scenario_keys;
   if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
   options.scenario = *line.file;
   if (vm.count("out")) options.out = vm["out"].as<std::string>();
-  options.render = vm["render"].as<bool>();
-  options.plot = !vm["no-plot"].as<bool>();
   options.quiet = vm["quiet"].as<bool>();
-  if (compare) {
-    std::string list =
+  if (mode != Mode::sweep) {
+    options.render = vm["render"].as<bool>();
+    options.plot = !vm["no-plot"].as<bool>();
+  }
+  if (mode == Mode::compare) {
+    const std::string list =
         vm.count("cases") ? vm["cases"].as<std::string>() : "no_friction,uncompensated,compensated";
-    size_t start = 0;
-    while (start <= list.size()) {
-      const size_t comma = list.find(',', start);
-      const std::string name = list.substr(start, comma - start);
+    for (const std::string& name : split(list, ',')) {
       bool known = false;
       for (const auto& c : known_cases()) known = known || c.name == name;
       if (!known)
         throw UsageError("command line: --cases: unknown case '" + name + "' (" + case_names() +
                          ")");
       options.cases.push_back(name);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
+    }
+  }
+  if (mode == Mode::sweep) {
+    options.traces = vm["traces"].as<bool>();
+    if (!vm.count("grid")) throw UsageError("command line: --grid: at least one axis is needed");
+    for (const std::string& axis : vm["grid"].as<std::vector<std::string>>()) {
+      const size_t equals = axis.find('=');
+      if (equals == std::string::npos || equals == 0 || equals + 1 == axis.size())
+        throw UsageError("command line: --grid: '" + axis + "' is not KEY=V1,V2,...");
+      options.grid.push_back({axis.substr(0, equals), split(axis.substr(equals + 1), ',')});
     }
   }
   return options;
@@ -210,63 +259,102 @@ void render_cases(const std::vector<CaseRun>& runs, const fs::path& out, bool qu
 }
 #endif
 
-int execute(const std::vector<std::string>& args, bool compare) {
+// every combination of the grid's values, the first axis slowest
+std::vector<std::vector<std::string>> grid_points(const std::vector<GridAxis>& grid) {
+  std::vector<std::vector<std::string>> points = {{}};
+  for (const GridAxis& axis : grid) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& point : points)
+      for (const std::string& value : axis.values) {
+        next.push_back(point);
+        next.back().push_back(value);
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+int execute(const std::vector<std::string>& args, Mode mode) {
   CommonOptions options;
   std::vector<std::pair<std::string, scenario::Scenario>> cases;
+  std::vector<std::vector<std::string>> points;  // sweep: each case's grid values
   try {
-    options = parse_common(args, compare);
-    if (options.out == "\x01help") return kExitOk;
+    options = parse_common(args, mode);
+    if (options.help) {
+      print_usage(mode);
+      return kExitOk;
+    }
 #ifndef SLIDERLAB_HAVE_RENDER
     if (options.render) throw UsageError("command line: --render: built without rendering");
 #endif
     scenario::LoadOptions load;
     load.command_line = options.scenario_args;
-    if (!compare) {
+    if (mode == Mode::run) {
       cases.emplace_back("", scenario::load(options.scenario, load));
-    } else {
+    } else if (mode == Mode::compare) {
       for (const std::string& name : options.cases) {
         for (const auto& c : known_cases())
           if (c.name == name) load.overrides = c.keys;
         load.overrides_source = "case " + name;
         cases.emplace_back(name, scenario::load(options.scenario, load));
       }
+    } else {
+      points = grid_points(options.grid);
+      load.overrides_source = "command line: --grid";
+      for (size_t i = 0; i < points.size(); ++i) {
+        load.overrides.clear();
+        for (size_t a = 0; a < options.grid.size(); ++a)
+          load.overrides.emplace_back(options.grid[a].key, points[i][a]);
+        char name[32];
+        std::snprintf(name, sizeof name, "point_%03zu", i);
+        cases.emplace_back(name, scenario::load(options.scenario, load));
+      }
     }
     // designs are checked while loading; building here catches the rest before any output
     for (const auto& [name, s] : cases) scenario::build_simulation(s);
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "sliderlab: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sliderlab: " << e.what() << "\n";
     return kExitBadInput;
   }
 
   const scenario::Scenario& first = cases.front().second;
-  const fs::path out = !options.out.empty()
-                           ? fs::path(options.out)
-                           : fs::path("out") / (first.name + (compare ? "-compare" : ""));
+  const fs::path out =
+      !options.out.empty()
+          ? fs::path(options.out)
+          : fs::path("out") /
+                (first.name + (mode == Mode::run ? "" : std::string("-") + mode_name(mode)));
   try {
     std::vector<CaseRun> runs;
     for (auto& [name, s] : cases) runs.push_back(simulate(name, s));
     bool diverged = false;
     for (const CaseRun& run : runs) {
-      const fs::path dir = compare ? out / run.name : out;
-      write_case(run, dir, options.plot);
-      if (!options.quiet) print_summary(run, dir);
       diverged = diverged || run.result.diverged;
+      if (mode == Mode::sweep && !options.traces) continue;
+      const fs::path dir = mode == Mode::run ? out : out / run.name;
+      write_case(run, dir, options.plot && mode != Mode::sweep);
+      if (!options.quiet && mode != Mode::sweep) print_summary(run, dir);
     }
-    if (compare) {
+    if (mode != Mode::run) {
+      fs::create_directories(out);
+      std::vector<std::string> columns = {"case"};
+      if (mode == Mode::sweep) {
+        columns.clear();
+        for (const GridAxis& axis : options.grid) columns.push_back(axis.key);
+      }
       std::vector<report::CaseMetrics> table;
-      for (const CaseRun& run : runs) table.push_back({run.name, run.metrics});
-      report::write_file_atomically(out / "comparison.csv", report::comparison_csv(table));
-      const std::string markdown = report::comparison_markdown(first.name, table);
-      report::write_file_atomically(out / "comparison.md", markdown);
-      if (options.plot && report::plotting_available()) {
+      for (size_t i = 0; i < runs.size(); ++i)
+        table.push_back({mode == Mode::sweep ? points[i] : std::vector<std::string>{runs[i].name},
+                         runs[i].metrics});
+      const std::string stem = mode == Mode::sweep ? "sweep" : "comparison";
+      report::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(columns, table));
+      const std::string markdown = report::comparison_markdown(first.name, columns, table);
+      report::write_file_atomically(out / (stem + ".md"), markdown);
+      if (mode == Mode::compare && options.plot && report::plotting_available()) {
         std::vector<report::PlotCase> plots;
         for (const CaseRun& run : runs) plots.push_back({run.name, out / run.name / "trace.csv"});
         report::plot_cases(plots, first.name, tracked_signal(first), out / "comparison.png");
       }
-      if (!options.quiet) std::cout << "\n" << markdown;
+      if (!options.quiet) std::cout << (mode == Mode::compare ? "\n" : "") << markdown;
     }
 #ifdef SLIDERLAB_HAVE_RENDER
     if (options.render) render_cases(runs, out, options.quiet);
@@ -281,10 +369,13 @@ int execute(const std::vector<std::string>& args, bool compare) {
 }  // namespace
 
 int run_main(const std::vector<std::string>& args) {
-  return execute(args, false);
+  return execute(args, Mode::run);
 }
 int compare_main(const std::vector<std::string>& args) {
-  return execute(args, true);
+  return execute(args, Mode::compare);
+}
+int sweep_main(const std::vector<std::string>& args) {
+  return execute(args, Mode::sweep);
 }
 
 int keys_main(const std::vector<std::string>& args) {

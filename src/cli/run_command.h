@@ -1,4 +1,4 @@
-// `sliderlab run` and `sliderlab compare`: simulate scenarios into an output folder.
+// `sliderlab run`, `compare` and `sweep`: simulate scenarios into an output folder.
 #pragma once
 
 #include <string>
@@ -14,6 +14,7 @@ inline constexpr int kExitDiverged = 3;  // a run left its bounds
 
 int run_main(const std::vector<std::string>& args);
 int compare_main(const std::vector<std::string>& args);
+int sweep_main(const std::vector<std::string>& args);
 int keys_main(const std::vector<std::string>& args);
 
 }  // namespace sliderlab::cli

@@ -20,12 +20,15 @@ std::string readable(double x) {
 
 }  // namespace
 
-std::string comparison_csv(const std::vector<CaseMetrics>& cases) {
-  std::string out =
-      "case,iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged\n";
+std::string comparison_csv(const std::vector<std::string>& label_columns,
+                           const std::vector<CaseMetrics>& cases) {
+  std::string out;
+  for (const std::string& column : label_columns) out += column + ",";
+  out += "iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
-    out += c.name + "," + exact(m.iae) + "," + exact(m.ise) + "," +
+    for (const std::string& label : c.labels) out += label + ",";
+    out += exact(m.iae) + "," + exact(m.ise) + "," +
            (m.settling_time_2pct ? exact(*m.settling_time_2pct) : "") + "," +
            (m.overshoot_pct ? exact(*m.overshoot_pct) : "") + "," + exact(m.steady_state_error) +
            "," + exact(m.max_tail_error) + "," + (m.diverged ? "true" : "false") + "\n";
@@ -33,15 +36,24 @@ std::string comparison_csv(const std::vector<CaseMetrics>& cases) {
   return out;
 }
 
-std::string comparison_markdown(const std::string& title, const std::vector<CaseMetrics>& cases) {
-  std::string out = "# " + title + "\n\n";
+std::string comparison_markdown(const std::string& title,
+                                const std::vector<std::string>& label_columns,
+                                const std::vector<CaseMetrics>& cases) {
+  std::string out = "# " + title + "\n\n|";
+  std::string rule = "|";
+  for (const std::string& column : label_columns) {
+    out += " " + column + " |";
+    rule += "---|";
+  }
   out +=
-      "| case | IAE | ISE | settling 2 % (s) | overshoot (%) | steady-state error | "
-      "max tail error | diverged |\n";
-  out += "|---|---:|---:|---:|---:|---:|---:|---|\n";
+      " IAE | ISE | settling 2 % (s) | overshoot (%) | steady-state error | max tail error | "
+      "diverged |\n";
+  out += rule + "---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
-    out += "| " + c.name + " | " + readable(m.iae) + " | " + readable(m.ise) + " | " +
+    out += "|";
+    for (const std::string& label : c.labels) out += " " + label + " |";
+    out += " " + readable(m.iae) + " | " + readable(m.ise) + " | " +
            (m.settling_time_2pct ? readable(*m.settling_time_2pct)
             : m.overshoot_pct    ? "not settled"
                                  : "-") +

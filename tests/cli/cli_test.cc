@@ -151,6 +151,32 @@ TEST_F(Cli, RunRenderWritesFramesAndAVideoOfTheRun) {
   EXPECT_TRUE(fs::exists(dir_ / "again/frame_000029.png"));
 }
 
+TEST_F(Cli, SweepTabulatesEveryGridPointWithTheMetricsOfItsRun) {
+  const fs::path out = dir_ / "sweep";
+  const Result r =
+      sliderlab("sweep " + kScenario + " --grid observer.k=5,10 --grid observer.mu=1.2 " +
+                "--traces --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = slurp(out / "sweep.csv");
+  EXPECT_EQ(csv.rfind("observer.k,observer.mu,iae,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  // the k = 5 point is the scenario itself: the same IAE as a plain run, to the last digit
+  const fs::path single = dir_ / "single";
+  ASSERT_EQ(
+      sliderlab("run " + kScenario + " -q --no-plot --out '" + single.string() + "'").exit_code, 0);
+  const std::string metrics = slurp(single / "metrics.json");
+  const size_t at = metrics.find("\"iae\": ") + 7;
+  const std::string iae = metrics.substr(at, metrics.find(',', at) - at);
+  EXPECT_NE(csv.find("5,1.2," + iae + ","), std::string::npos) << iae << "\n" << csv;
+  EXPECT_EQ(slurp(out / "point_000/metrics.json"), metrics);
+  // a grid key is checked like any other
+  const Result bad = sliderlab("sweep " + kScenario + " --grid observer.kk=1 --out '" +
+                               (dir_ / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--grid: unknown key 'observer.kk'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
   const Result r = sliderlab("keys");
   ASSERT_EQ(r.exit_code, 0);
