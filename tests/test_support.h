@@ -31,20 +31,12 @@ inline sim::RunResult run_file(const std::string& relative_path,
   return run(scenario::load(kSourceDir + "/" + relative_path, options));
 }
 
-inline report::Metrics metrics(const sim::RunResult& r, report::TrackedSignal tracked,
-                               double delay) {
-  report::Metrics m = report::compute_metrics(r.trace, tracked, delay);
-  m.diverged = r.diverged;
-  m.divergence = r.divergence;
-  return m;
-}
-
 inline report::Metrics position_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return metrics(r, report::TrackedSignal::position, delay);
+  return sim::measure(r, report::TrackedSignal::position, delay);
 }
 
 inline report::Metrics velocity_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return metrics(r, report::TrackedSignal::velocity, delay);
+  return sim::measure(r, report::TrackedSignal::velocity, delay);
 }
 
 }  // namespace sliderlab::testing

@@ -198,10 +198,7 @@ CaseRun simulate(const std::string& name, scenario::Scenario s) {
   CaseRun run{name, std::move(s), {}, {}};
   sim::Simulation simulation(scenario::build_simulation(run.scenario));
   run.result = simulation.run();
-  run.metrics =
-      report::compute_metrics(run.result.trace, tracked_signal(run.scenario), run.scenario.delay);
-  run.metrics.diverged = run.result.diverged;
-  run.metrics.divergence = run.result.divergence;
+  run.metrics = sim::measure(run.result, tracked_signal(run.scenario), run.scenario.delay);
   return run;
 }
 
@@ -230,10 +227,13 @@ void print_summary(const CaseRun& run, const fs::path& dir) {
   std::printf("%s%s%s\n", run.scenario.name.c_str(), run.name.empty() ? "" : " / ",
               run.name.c_str());
   if (!run.scenario.description.empty()) std::printf("  %s\n", run.scenario.description.c_str());
-  std::printf("  %s control, %s friction (%s), observer %s, %.4g s at dt = %.4g s\n",
-              position ? "position" : "velocity", run.scenario.friction_model.c_str(),
-              run.scenario.zero_speed.c_str(), run.scenario.observer_enabled ? "on" : "off",
-              run.scenario.duration, run.scenario.dt);
+  const bool open_loop = run.scenario.controller_type == "open_loop";
+  std::printf("  %s, %s friction (%s), observer %s, %.4g s at dt = %.4g s\n",
+              open_loop  ? "open-loop drive"
+              : position ? "position control"
+                         : "velocity control",
+              run.scenario.friction_model.c_str(), run.scenario.zero_speed.c_str(),
+              run.scenario.observer_enabled ? "on" : "off", run.scenario.duration, run.scenario.dt);
   std::printf("  IAE %.5g   ISE %.5g", m.iae, m.ise);
   if (m.overshoot_pct)
     std::printf("   settling (2 %%) %s   overshoot %.3g %%",

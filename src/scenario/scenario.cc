@@ -459,8 +459,9 @@ void validate(Scenario& s, const Sources& src) {
   require(s.duration > 0, src, "scenario.duration", "must be > 0");
   require(s.dt > 0, src, "scenario.dt", "must be > 0");
   require(s.dt <= s.duration, src, "scenario.dt", "must not exceed scenario.duration");
-  require(s.duration / s.dt <= 1e8, src, "scenario.duration",
-          "more than 1e8 ticks of dt; shorten the run or raise dt");
+  // the trace holds every tick in memory (about 100 bytes each)
+  require(s.duration / s.dt <= 1e7, src, "scenario.duration",
+          "more than 1e7 ticks of dt; shorten the run or raise dt");
   require(s.mass > 0, src, "plant.mass", "must be > 0 (got " + format_number(s.mass) + ")");
   require(s.delay >= 0, src, "plant.delay", "must be >= 0 (got " + format_number(s.delay) + ")");
   whole_ticks(s.delay, s.dt, src, "plant.delay");
@@ -737,8 +738,10 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
                                                 : sim::CompensationPlacement::actuator;
   setup.observer_input =
       s.observer_input == "delayed" ? sim::ObserverInput::delayed : sim::ObserverInput::undelayed;
+  // an open-loop drive follows no reference: its metrics measure the displacement
+  const bool tracks_position = s.control_mode == "position" && s.controller_type != "open_loop";
   setup.position_reference =
-      sim::Signal(s.control_mode == "position" ? s.position_reference : sim::SignalSpec{});
+      sim::Signal(tracks_position ? s.position_reference : sim::SignalSpec{});
   setup.velocity_reference = sim::Signal(s.velocity_reference);
   setup.disturbance = sim::Signal(s.disturbance);
   setup.max_position = s.max_position;

@@ -68,6 +68,14 @@ bool Simulation::tick(report::Trace& trace) {
   return divergence_.empty();
 }
 
+report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
+                        double reference_delay) {
+  report::Metrics m = report::compute_metrics(run.trace, tracked, reference_delay);
+  m.diverged = run.diverged;
+  m.divergence = run.divergence;
+  return m;
+}
+
 RunResult Simulation::run() {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);

@@ -14,6 +14,7 @@
 #include "control/cascade.h"
 #include "control/delay_line.h"
 #include "control/friction_estimator.h"
+#include "report/metrics.h"
 #include "report/trace.h"
 #include "sim/rig.h"
 #include "sim/signal.h"
@@ -52,6 +53,10 @@ struct RunResult {
   bool diverged = false;
   std::string divergence;  // what left its bound, and when
 };
+
+// The run's tracking metrics, with its divergence; reference_delay is the plant's Td.
+report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
+                        double reference_delay);
 
 class Simulation {
  public:
