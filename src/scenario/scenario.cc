@@ -87,225 +87,184 @@ struct Binding {
   std::function<std::string(const Scenario&)> show;
 };
 
-Binding number(std::string key, double Scenario::*field, std::string unit, std::string meaning) {
+// How a value of each type is read from text and shown again.
+template <typename T>
+struct Codec;
+template <>
+struct Codec<double> {
+  static constexpr Kind kind = Kind::number;
+  static double parse(const std::string& t, const std::string& k, const Sources& s) {
+    return parse_number(t, k, s);
+  }
+  static std::string show(double x) { return format_number(x); }
+};
+template <>
+struct Codec<std::optional<double>> {
+  static constexpr Kind kind = Kind::optional_number;
+  static double parse(const std::string& t, const std::string& k, const Sources& s) {
+    return parse_number(t, k, s);
+  }
+  static std::string show(const std::optional<double>& x) {
+    return x ? format_number(*x) : std::string();
+  }
+};
+template <>
+struct Codec<std::string> {
+  static constexpr Kind kind = Kind::text;
+  static std::string parse(const std::string& t, const std::string&, const Sources&) { return t; }
+  static std::string show(const std::string& x) { return x; }
+};
+template <>
+struct Codec<bool> {
+  static constexpr Kind kind = Kind::flag;
+  static bool parse(const std::string& t, const std::string& k, const Sources& s) {
+    return parse_flag(t, k, s);
+  }
+  static std::string show(bool x) { return x ? "true" : "false"; }
+};
+
+// A key bound to the field that `access` reaches in a scenario.
+template <typename T, typename Access>
+Binding bind(std::string key, Access access, std::string unit, std::string meaning) {
   auto k = key;
-  return {std::move(key),
-          Kind::number,
-          std::move(unit),
-          std::move(meaning),
-          [field, k](Scenario& s, const std::string& text, const Sources& src) {
-            s.*field = parse_number(text, k, src);
+  return {std::move(key), Codec<T>::kind, std::move(unit), std::move(meaning),
+          [access, k](Scenario& s, const std::string& text, const Sources& src) {
+            access(s) = Codec<T>::parse(text, k, src);
           },
-          [field](const Scenario& s) { return format_number(s.*field); }};
+          // reading only: the accessor is shared with assign
+          [access](const Scenario& s) { return Codec<T>::show(access(const_cast<Scenario&>(s))); }};
 }
 
-template <typename Part>
-Binding number(std::string key, Part Scenario::*part, double Part::*field, std::string unit,
-               std::string meaning) {
-  auto k = key;
-  return {std::move(key),
-          Kind::number,
-          std::move(unit),
-          std::move(meaning),
-          [part, field, k](Scenario& s, const std::string& text, const Sources& src) {
-            s.*part.*field = parse_number(text, k, src);
-          },
-          [part, field](const Scenario& s) { return format_number(s.*part.*field); }};
+template <typename T>
+Binding field(std::string key, T Scenario::*member, std::string unit, std::string meaning) {
+  return bind<T>(
+      std::move(key), [member](Scenario& s) -> T& { return s.*member; }, std::move(unit),
+      std::move(meaning));
 }
 
-Binding optional_number(std::string key, std::optional<double> Scenario::*field, std::string unit,
-                        std::string meaning) {
-  auto k = key;
-  return {std::move(key),
-          Kind::optional_number,
-          std::move(unit),
-          std::move(meaning),
-          [field, k](Scenario& s, const std::string& text, const Sources& src) {
-            s.*field = parse_number(text, k, src);
-          },
-          [field](const Scenario& s) {
-            return (s.*field) ? format_number(*(s.*field)) : std::string();
-          }};
-}
-
-Binding optional_number(std::string key, LoopSpec Scenario::*loop,
-                        std::optional<double> LoopSpec::*field, std::string unit,
-                        std::string meaning) {
-  auto k = key;
-  return {std::move(key),
-          Kind::optional_number,
-          std::move(unit),
-          std::move(meaning),
-          [loop, field, k](Scenario& s, const std::string& text, const Sources& src) {
-            s.*loop.*field = parse_number(text, k, src);
-          },
-          [loop, field](const Scenario& s) {
-            const auto& value = s.*loop.*field;
-            return value ? format_number(*value) : std::string();
-          }};
-}
-
-template <typename Part>
-Binding text(std::string key, Part Scenario::*part, std::string Part::*field, std::string unit,
-             std::string meaning) {
-  return {std::move(key),
-          Kind::text,
-          std::move(unit),
-          std::move(meaning),
-          [part, field](Scenario& s, const std::string& value, const Sources&) {
-            s.*part.*field = value;
-          },
-          [part, field](const Scenario& s) { return s.*part.*field; }};
-}
-
-Binding text(std::string key, std::string Scenario::*field, std::string unit, std::string meaning) {
-  return {std::move(key),
-          Kind::text,
-          std::move(unit),
-          std::move(meaning),
-          [field](Scenario& s, const std::string& value, const Sources&) { s.*field = value; },
-          [field](const Scenario& s) { return s.*field; }};
-}
-
-template <typename Part>
-Binding flag(std::string key, Part Scenario::*part, bool Part::*field, std::string meaning) {
-  auto k = key;
-  return {
-      std::move(key),
-      Kind::flag,
-      "",
-      std::move(meaning),
-      [part, field, k](Scenario& s, const std::string& value, const Sources& src) {
-        s.*part.*field = parse_flag(value, k, src);
-      },
-      [part, field](const Scenario& s) { return std::string(s.*part.*field ? "true" : "false"); }};
-}
-
-Binding flag(std::string key, bool Scenario::*field, std::string meaning) {
-  auto k = key;
-  return {std::move(key),
-          Kind::flag,
-          "",
-          std::move(meaning),
-          [field, k](Scenario& s, const std::string& value, const Sources& src) {
-            s.*field = parse_flag(value, k, src);
-          },
-          [field](const Scenario& s) { return std::string(s.*field ? "true" : "false"); }};
+template <typename Part, typename T>
+Binding field(std::string key, Part Scenario::*part, T Part::*member, std::string unit,
+              std::string meaning) {
+  return bind<T>(
+      std::move(key), [part, member](Scenario& s) -> T& { return s.*part.*member; },
+      std::move(unit), std::move(meaning));
 }
 
 void add_signal(std::vector<Binding>& b, const std::string& section,
                 sim::SignalSpec Scenario::*signal, const std::string& unit,
                 const std::string& what) {
   using S = sim::SignalSpec;
-  b.push_back(text(section + ".shape", signal, &S::shape, "", what + ": " + sim::Signal::shapes()));
-  b.push_back(number(section + ".amplitude", signal, &S::amplitude, unit, "amplitude"));
   b.push_back(
-      number(section + ".offset", signal, &S::offset, unit, "value before start, added after"));
-  b.push_back(number(section + ".start", signal, &S::start, "s", "start time"));
-  b.push_back(number(section + ".slope", signal, &S::slope, unit + "/s", "ramp rate"));
-  b.push_back(number(section + ".period", signal, &S::period, "s", "triangle and square period"));
-  b.push_back(number(section + ".frequency", signal, &S::frequency, "rad/s", "sine frequency"));
-  b.push_back(number(section + ".phase", signal, &S::phase, "rad", "sine phase"));
+      field(section + ".shape", signal, &S::shape, "", what + ": " + sim::Signal::shapes()));
+  b.push_back(field(section + ".amplitude", signal, &S::amplitude, unit, "amplitude"));
+  b.push_back(
+      field(section + ".offset", signal, &S::offset, unit, "value before start, added after"));
+  b.push_back(field(section + ".start", signal, &S::start, "s", "start time"));
+  b.push_back(field(section + ".slope", signal, &S::slope, unit + "/s", "ramp rate"));
+  b.push_back(field(section + ".period", signal, &S::period, "s", "triangle and square period"));
+  b.push_back(field(section + ".frequency", signal, &S::frequency, "rad/s", "sine frequency"));
+  b.push_back(field(section + ".phase", signal, &S::phase, "rad", "sine phase"));
 }
 
 void add_loop(std::vector<Binding>& b, const std::string& section, LoopSpec Scenario::*loop,
               const std::string& what, bool outer) {
-  b.push_back(text(section + ".objective", loop, &LoopSpec::objective, "",
-                   what + " design objective: step | ramp | constant_disturbance | "
-                          "ramp_disturbance | sine_disturbance, joined by '+'"));
-  b.push_back(number(section + ".K", loop, &LoopSpec::K, "1/s",
-                     "double closed-loop pole at s = -K (pole placement)"));
-  b.push_back(optional_number(section + ".alpha4", loop, &LoopSpec::alpha4, "1/s",
-                              "free pole parameter of Q (alpha4)"));
-  b.push_back(optional_number(section + ".alpha5", loop, &LoopSpec::alpha5, "1/s^2",
-                              "free pole parameter of Q (alpha5)"));
-  b.push_back(optional_number(section + ".wd", loop, &LoopSpec::wd, "rad/s",
-                              "frequency of the sinusoidal disturbance to reject"));
+  b.push_back(field(section + ".objective", loop, &LoopSpec::objective, "",
+                    what + " design objective: step | ramp | constant_disturbance | "
+                           "ramp_disturbance | sine_disturbance, joined by '+'"));
+  b.push_back(field(section + ".K", loop, &LoopSpec::K, "1/s",
+                    "double closed-loop pole at s = -K (pole placement)"));
+  b.push_back(field(section + ".alpha4", loop, &LoopSpec::alpha4, "1/s",
+                    "free pole parameter of Q (alpha4)"));
+  b.push_back(field(section + ".alpha5", loop, &LoopSpec::alpha5, "1/s^2",
+                    "free pole parameter of Q (alpha5)"));
+  b.push_back(field(section + ".wd", loop, &LoopSpec::wd, "rad/s",
+                    "frequency of the sinusoidal disturbance to reject"));
   if (outer)
-    b.push_back(text(section + ".plant", loop, &LoopSpec::plant, "",
-                     "plant the design assumes: integrator (the thesis) | velocity_loop "
-                     "(the true T0v e^{-Td s}/s)"));
-  b.push_back(number(section + ".P", loop, &LoopSpec::P, outer ? "1/s" : "1/s or N s/m",
-                     "p-p / pi-pi baseline: proportional gain"));
-  b.push_back(number(section + ".I", loop, &LoopSpec::I, outer ? "1/s^2" : "1/s^2 or N/m",
-                     "pi-pi baseline: integral gain"));
+    b.push_back(field(section + ".plant", loop, &LoopSpec::plant, "",
+                      "plant the design assumes: integrator (the thesis) | velocity_loop "
+                      "(the true T0v e^{-Td s}/s)"));
+  b.push_back(field(section + ".P", loop, &LoopSpec::P, outer ? "1/s" : "1/s or N s/m",
+                    "p-p / pi-pi baseline: proportional gain"));
+  b.push_back(field(section + ".I", loop, &LoopSpec::I, outer ? "1/s^2" : "1/s^2 or N/m",
+                    "pi-pi baseline: integral gain"));
   if (!outer)
-    b.push_back(flag(section + ".mass_normalised", loop, &LoopSpec::mass_normalised,
-                     "baseline force = M C(e) (gains on 1/s) rather than C(e) (gains on 1/(M s))"));
+    b.push_back(
+        field(section + ".mass_normalised", loop, &LoopSpec::mass_normalised, "",
+              "baseline force = M C(e) (gains on 1/s) rather than C(e) (gains on 1/(M s))"));
 }
 
 const std::vector<Binding>& bindings() {
   static const std::vector<Binding> all = [] {
     std::vector<Binding> b;
-    b.push_back(text("scenario.name", &Scenario::name, "", "short name, used for output folders"));
+    b.push_back(field("scenario.name", &Scenario::name, "", "short name, used for output folders"));
     b.push_back(
-        text("scenario.description", &Scenario::description, "", "one line on the experiment"));
+        field("scenario.description", &Scenario::description, "", "one line on the experiment"));
     b.push_back({"scenario.rig", Kind::text, "path",
                  "rig file ([plant], [friction]), relative to the scenario file", nullptr,
                  [](const Scenario& s) { return s.rig_file.string(); }});
-    b.push_back(number("scenario.duration", &Scenario::duration, "s", "simulated time"));
-    b.push_back(number("scenario.dt", &Scenario::dt, "s", "tick of physics and controllers"));
-    b.push_back(number("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
-    b.push_back(number("plant.delay", &Scenario::delay, "s",
-                       "actuator transport delay Td (a whole number of ticks)"));
-    b.push_back(number("plant.gravity", &Scenario::gravity, "m/s^2",
-                       "gravity, for the normal load M g of friction.given_as = coefficient"));
-    b.push_back(text("friction.model", &Scenario::friction_model, "",
-                     "friction model: " + friction::model_names()));
-    b.push_back(text("friction.zero_speed", &Scenario::zero_speed, "",
-                     "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
-    b.push_back(text("friction.given_as", &Scenario::friction_given_as, "",
-                     "force (parameters in N) | coefficient (force-like parameters per newton "
-                     "of normal load M g: F = mu N)"));
-    b.push_back(text("controller.type", &Scenario::controller_type, "",
-                     "smith (Smith-predictor cascade) | p-p | pi-pi (classical baselines) | "
-                     "open_loop (the [drive] force)"));
-    b.push_back(text("controller.mode", &Scenario::control_mode, "",
-                     "position (both loops) | velocity (velocity loop only)"));
-    b.push_back(optional_number("controller.model_mass", &Scenario::model_mass, "kg",
-                                "the controller's model of M (default: plant.mass)"));
-    b.push_back(optional_number("controller.model_delay", &Scenario::model_delay, "s",
-                                "the controller's model of Td (default: plant.delay)"));
+    b.push_back(field("scenario.duration", &Scenario::duration, "s", "simulated time"));
+    b.push_back(field("scenario.dt", &Scenario::dt, "s", "tick of physics and controllers"));
+    b.push_back(field("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
+    b.push_back(field("plant.delay", &Scenario::delay, "s",
+                      "actuator transport delay Td (a whole number of ticks)"));
+    b.push_back(field("plant.gravity", &Scenario::gravity, "m/s^2",
+                      "gravity, for the normal load M g of friction.given_as = coefficient"));
+    b.push_back(field("friction.model", &Scenario::friction_model, "",
+                      "friction model: " + friction::model_names()));
+    b.push_back(field("friction.zero_speed", &Scenario::zero_speed, "",
+                      "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
+    b.push_back(field("friction.given_as", &Scenario::friction_given_as, "",
+                      "force (parameters in N) | coefficient (force-like parameters per newton "
+                      "of normal load M g: F = mu N)"));
+    b.push_back(field("controller.type", &Scenario::controller_type, "",
+                      "smith (Smith-predictor cascade) | p-p | pi-pi (classical baselines) | "
+                      "open_loop (the [drive] force)"));
+    b.push_back(field("controller.mode", &Scenario::control_mode, "",
+                      "position (both loops) | velocity (velocity loop only)"));
+    b.push_back(field("controller.model_mass", &Scenario::model_mass, "kg",
+                      "the controller's model of M (default: plant.mass)"));
+    b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
+                      "the controller's model of Td (default: plant.delay)"));
     add_loop(b, "velocity_loop", &Scenario::velocity_loop, "velocity loop", false);
     add_loop(b, "position_loop", &Scenario::position_loop, "position loop", true);
-    b.push_back(
-        flag("observer.enabled", &Scenario::observer_enabled, "estimate friction and cancel it"));
-    b.push_back(text("observer.type", &Scenario::observer_type, "",
-                     "adaptive (the observer) | fixed (identified law, section 4.10)"));
-    b.push_back(number("observer.fixed_error", &Scenario::fixed_error, "",
-                       "fixed compensation's relative identification error (0.2 = +20 %)"));
-    b.push_back(text("observer.function", &Scenario::observer_function, "",
-                     "g(v): " + control::observer_function_names()));
-    b.push_back(number("observer.k", &Scenario::observer_k, "N s/m (power: N s^mu/m^mu)",
-                       "observer gain k"));
-    b.push_back(number("observer.mu", &Scenario::observer_mu, "", "exponent mu of k |v|^mu"));
-    b.push_back(number("observer.n", &Scenario::observer_n, "", "half exponent n of k v^(2n)"));
-    b.push_back(text("observer.input", &Scenario::observer_input, "",
-                     "force the observer integrates: delayed (u(t-Td), modified) | undelayed"));
-    b.push_back(text("observer.compensation", &Scenario::compensation, "",
-                     "where F_hat acts: command (with u, through the delay) | actuator"));
-    b.push_back(number("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
-                       "a_hat at t = 0"));
+    b.push_back(field("observer.enabled", &Scenario::observer_enabled, "",
+                      "estimate friction and cancel it"));
+    b.push_back(field("observer.type", &Scenario::observer_type, "",
+                      "adaptive (the observer) | fixed (identified law, section 4.10)"));
+    b.push_back(field("observer.fixed_error", &Scenario::fixed_error, "",
+                      "fixed compensation's relative identification error (0.2 = +20 %)"));
+    b.push_back(field("observer.function", &Scenario::observer_function, "",
+                      "g(v): " + control::observer_function_names()));
+    b.push_back(field("observer.k", &Scenario::observer_k, "N s/m (power: N s^mu/m^mu)",
+                      "observer gain k"));
+    b.push_back(field("observer.mu", &Scenario::observer_mu, "", "exponent mu of k |v|^mu"));
+    b.push_back(field("observer.n", &Scenario::observer_n, "", "half exponent n of k v^(2n)"));
+    b.push_back(field("observer.input", &Scenario::observer_input, "",
+                      "force the observer integrates: delayed (u(t-Td), modified) | undelayed"));
+    b.push_back(field("observer.compensation", &Scenario::compensation, "",
+                      "where F_hat acts: command (with u, through the delay) | actuator"));
+    b.push_back(field("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
+                      "a_hat at t = 0"));
     add_signal(b, "position_reference", &Scenario::position_reference, "m", "position demand r_p");
     add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s",
                "velocity demand r_v");
     add_signal(b, "disturbance", &Scenario::disturbance, "N", "disturbance force d");
     using D = sim::DriveSpec;
-    b.push_back(text("drive.signal", &Scenario::drive, &D::signal, "",
-                     "open-loop force: " + sim::OpenLoopDrive::signals()));
-    b.push_back(number("drive.amplitude", &Scenario::drive, &D::amplitude, "N",
-                       "constant level, ramp start level, sine amplitude"));
-    b.push_back(number("drive.rate", &Scenario::drive, &D::rate, "N/s", "ramp rate"));
+    b.push_back(field("drive.signal", &Scenario::drive, &D::signal, "",
+                      "open-loop force: " + sim::OpenLoopDrive::signals()));
+    b.push_back(field("drive.amplitude", &Scenario::drive, &D::amplitude, "N",
+                      "constant level, ramp start level, sine amplitude"));
+    b.push_back(field("drive.rate", &Scenario::drive, &D::rate, "N/s", "ramp rate"));
     b.push_back(
-        number("drive.frequency", &Scenario::drive, &D::frequency, "rad/s", "sine frequency"));
-    b.push_back(number("drive.start", &Scenario::drive, &D::start, "s",
-                       "the drive is zero before this time"));
-    b.push_back(number("initial.position", &Scenario::initial_position, "m", "p at t = 0"));
-    b.push_back(number("initial.velocity", &Scenario::initial_velocity, "m/s", "v at t = 0"));
-    b.push_back(number("limits.max_position", &Scenario::max_position, "m",
-                       "|p| beyond this stops the run as diverged"));
-    b.push_back(number("limits.max_velocity", &Scenario::max_velocity, "m/s",
-                       "|v| beyond this stops the run as diverged"));
+        field("drive.frequency", &Scenario::drive, &D::frequency, "rad/s", "sine frequency"));
+    b.push_back(field("drive.start", &Scenario::drive, &D::start, "s",
+                      "the drive is zero before this time"));
+    b.push_back(field("initial.position", &Scenario::initial_position, "m", "p at t = 0"));
+    b.push_back(field("initial.velocity", &Scenario::initial_velocity, "m/s", "v at t = 0"));
+    b.push_back(field("limits.max_position", &Scenario::max_position, "m",
+                      "|p| beyond this stops the run as diverged"));
+    b.push_back(field("limits.max_velocity", &Scenario::max_velocity, "m/s",
+                      "|v| beyond this stops the run as diverged"));
     return b;
   }();
   return all;
