@@ -39,6 +39,9 @@ struct CommonOptions {
   std::string scenario;
   std::string out;
   bool render = false;
+#ifdef SLIDERLAB_HAVE_RENDER
+  render::RenderOptions render_options;  // out_dir set once the output folder is known
+#endif
   bool plot = true;
   bool quiet = false;
   bool traces = true;                      // sweep: keep every point's folder only on request
@@ -102,8 +105,13 @@ po::options_description command_options(Mode mode) {
       "quiet,q", po::bool_switch(), "print nothing but errors");
   if (mode != Mode::sweep)
     d.add_options()("render", po::bool_switch(),
-                    "render the run to PNG frames and an mp4 at the end")(
-        "no-plot", po::bool_switch(), "skip the gnuplot figure");
+                    "render the run to PNG frames and an mp4 in OUT/render at the end")(
+        "render-width", po::value<int>()->default_value(1280), "frame width, px")(
+        "render-height", po::value<int>()->default_value(720), "frame height, px")(
+        "render-fps", po::value<double>()->default_value(30), "video frames per second")(
+        "render-speed", po::value<double>()->default_value(1),
+        "simulated seconds per video second")("no-plot", po::bool_switch(),
+                                              "skip the gnuplot figure");
   if (mode == Mode::compare)
     d.add_options()("cases", po::value<std::string>(),
                     ("comma-separated cases (default no_friction,uncompensated,compensated); "
@@ -155,6 +163,12 @@ CommonOptions parse_common(const std::vector<std::string>& args, Mode mode) {
   options.quiet = vm["quiet"].as<bool>();
   if (mode != Mode::sweep) {
     options.render = vm["render"].as<bool>();
+#ifdef SLIDERLAB_HAVE_RENDER
+    options.render_options.width = vm["render-width"].as<int>();
+    options.render_options.height = vm["render-height"].as<int>();
+    options.render_options.fps = vm["render-fps"].as<double>();
+    options.render_options.speed = vm["render-speed"].as<double>();
+#endif
     options.plot = !vm["no-plot"].as<bool>();
   }
   if (mode == Mode::compare) {
@@ -246,12 +260,11 @@ void print_summary(const CaseRun& run, const fs::path& dir) {
 }
 
 #ifdef SLIDERLAB_HAVE_RENDER
-void render_cases(const std::vector<CaseRun>& runs, const fs::path& out, bool quiet) {
+void render_cases(const std::vector<CaseRun>& runs, const render::RenderOptions& options,
+                  bool quiet) {
   std::vector<render::Lane> lanes;
   for (const CaseRun& run : runs)
     lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.result.trace});
-  render::RenderOptions options;
-  options.out_dir = out / "render";
   const render::RenderResult result = render::render_lanes(lanes, options);
   if (!quiet)
     std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",
@@ -272,6 +285,11 @@ std::vector<std::vector<std::string>> grid_points(const std::vector<GridAxis>& g
     points = std::move(next);
   }
   return points;
+}
+
+fs::path output_folder(const CommonOptions& options, Mode mode, const scenario::Scenario& s) {
+  if (!options.out.empty()) return options.out;
+  return fs::path("out") / (s.name + (mode == Mode::run ? "" : std::string("-") + mode_name(mode)));
 }
 
 int execute(const std::vector<std::string>& args, Mode mode) {
@@ -312,17 +330,28 @@ int execute(const std::vector<std::string>& args, Mode mode) {
     }
     // designs are checked while loading; building here catches the rest before any output
     for (const auto& [name, s] : cases) scenario::build_simulation(s);
+#ifdef SLIDERLAB_HAVE_RENDER
+    if (options.render) {
+      // the render options, checked against a stand-in trace of the run's length
+      const scenario::Scenario& s = cases.front().second;
+      options.render_options.out_dir = output_folder(options, mode, s) / "render";
+      report::Trace span;
+      span.rows.resize(2);
+      span.rows[1].t = s.duration - s.dt;
+      try {
+        render::validate_render({{s.name, span}}, options.render_options);
+      } catch (const std::runtime_error& e) {
+        throw UsageError(std::string("command line: --render-*: ") + e.what());
+      }
+    }
+#endif
   } catch (const std::exception& e) {
     std::cerr << "sliderlab: " << e.what() << "\n";
     return kExitBadInput;
   }
 
   const scenario::Scenario& first = cases.front().second;
-  const fs::path out =
-      !options.out.empty()
-          ? fs::path(options.out)
-          : fs::path("out") /
-                (first.name + (mode == Mode::run ? "" : std::string("-") + mode_name(mode)));
+  const fs::path out = output_folder(options, mode, first);
   try {
     std::vector<CaseRun> runs;
     for (auto& [name, s] : cases) runs.push_back(simulate(name, s));
@@ -357,7 +386,7 @@ int execute(const std::vector<std::string>& args, Mode mode) {
       if (!options.quiet) std::cout << (mode == Mode::compare ? "\n" : "") << markdown;
     }
 #ifdef SLIDERLAB_HAVE_RENDER
-    if (options.render) render_cases(runs, out, options.quiet);
+    if (options.render) render_cases(runs, options.render_options, options.quiet);
 #endif
     return diverged ? kExitDiverged : kExitOk;
   } catch (const std::exception& e) {

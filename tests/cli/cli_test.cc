@@ -143,6 +143,12 @@ TEST_F(Cli, RunRenderWritesFramesAndAVideoOfTheRun) {
   EXPECT_TRUE(fs::exists(out / "render/frame_000029.png"));
   EXPECT_FALSE(fs::exists(out / "render/frame_000030.png"));
   EXPECT_GT(fs::file_size(out / "render/video.mp4"), 1000u);
+  // render options are checked before anything is written
+  const Result bad = sliderlab("run " + kScenario + " --render --render-width=0 --out '" +
+                               (dir_ / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--render-*: render: width"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
   // and `sliderlab render` replays the same folder
   const Result again =
       sliderlab("render '" + out.string() + "' --no-video --width 320 --height 180 --out '" +
