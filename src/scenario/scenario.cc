@@ -317,6 +317,13 @@ std::string unknown_key_message(std::string key) {
   return "unknown key '" + key + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
 }
 
+// an error quoting a binary file stays one readable line
+std::string printable(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f) c = '?';
+  return text;
+}
+
 // parses one source, remembering which keys it gave
 po::parsed_options parse_source(const std::string& source, std::istream* file,
                                 const std::vector<std::string>* args, Sources& sources) {
@@ -342,14 +349,23 @@ po::parsed_options parse_source(const std::string& source, std::istream* file,
   } catch (const po::unknown_option& e) {
     throw ScenarioError(source + ": " + unknown_key_message(e.get_option_name()));
   } catch (const po::error& e) {
-    throw ScenarioError(source + ": " + e.what());
+    throw ScenarioError(source + ": " + printable(e.what()));
   }
+}
+
+// opens a file to parse; a folder opens as an empty stream, so it is refused by name
+std::ifstream open_file(const std::filesystem::path& path, const std::string& what) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw ScenarioError(path.string() + ": is a folder, not a " + what + " file");
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path.string() + ": cannot open " + what + " file");
+  return in;
 }
 
 po::parsed_options parse_file(const std::filesystem::path& path, const std::string& what,
                               Sources& sources) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path.string() + ": cannot open " + what + " file");
+  std::ifstream in = open_file(path, what);
   return parse_source(path.string(), &in, nullptr, sources);
 }
 
@@ -602,8 +618,7 @@ std::vector<KeyInfo> all_keys() {
 }
 
 Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
-  std::ifstream in(file);
-  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
+  std::ifstream in = open_file(file, "scenario");
   return load_sources(&in, file.string(), file, options);
 }
 
