@@ -14,6 +14,7 @@ foreach(source ${test_sources})
                         GTest::gtest GTest::gtest_main)
   if(TARGET sliderlab_render)
     target_link_libraries(${stem} PRIVATE sliderlab_render)
+    target_compile_definitions(${stem} PRIVATE SLIDERLAB_HAVE_RENDER=1)
   endif()
   target_compile_definitions(${stem} PRIVATE
     SLIDERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

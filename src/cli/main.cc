@@ -20,7 +20,13 @@ void print_help() {
          "commands:\n"
          "  run SCENARIO      simulate one scenario headless (trace, metrics, plot)\n"
          "  compare SCENARIO  no friction / uncompensated / compensated, side by side\n"
+         "  sweep SCENARIO    metrics over a grid of key values (--grid KEY=V1,V2,...)\n"
          "  design SCENARIO   the loops' internal controllers, closed loops, poles, residuals\n"
+         "  analyze SCENARIO  margins, Nyquist curves and stability verdict of the loops\n"
+         "  friction RIG      the rig's friction curve (and pre-sliding loop)\n"
+#ifdef SLIDERLAB_HAVE_RENDER
+         "  render DIR...     replay run folders (or a compare folder) to PNG frames and mp4\n"
+#endif
          "  keys              every scenario key with its default, unit and meaning\n"
          "\n`sliderlab COMMAND --help` describes a command.\n";
 }

@@ -135,6 +135,7 @@ TEST_F(Cli, FrictionCommandWritesTheSteadyCurveAndForDynamicModelsTheLoop) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+#ifdef SLIDERLAB_HAVE_RENDER
 TEST_F(Cli, RunRenderWritesFramesAndAVideoOfTheRun) {
   const fs::path out = dir_ / "rendered";
   const Result r =
@@ -160,6 +161,8 @@ TEST_F(Cli, RunRenderWritesFramesAndAVideoOfTheRun) {
   EXPECT_TRUE(fs::exists(dir_ / "again/frame_000029.png"));
 }
 
+#endif
+
 TEST_F(Cli, SweepTabulatesEveryGridPointWithTheMetricsOfItsRun) {
   const fs::path out = dir_ / "sweep";
   const Result r =
@@ -184,6 +187,23 @@ TEST_F(Cli, SweepTabulatesEveryGridPointWithTheMetricsOfItsRun) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--grid: unknown key 'observer.kk'"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+TEST_F(Cli, HelpNamesEveryCommandAndEachCommandHasItsOwn) {
+  const Result help = sliderlab("--help");
+  ASSERT_EQ(help.exit_code, 0);
+  std::vector<std::string> commands = {"run",     "compare",  "sweep", "design",
+                                       "analyze", "friction", "keys"};
+#ifdef SLIDERLAB_HAVE_RENDER
+  commands.push_back("render");
+#endif
+  for (const std::string& command : commands) {
+    EXPECT_NE(help.out.find(std::string("  ") + command + " "), std::string::npos) << command;
+    const Result own = sliderlab(command + " --help");
+    EXPECT_EQ(own.exit_code, 0) << command << ": " << own.err;
+    EXPECT_FALSE(own.out.empty()) << command;
+  }
+  EXPECT_EQ(sliderlab("").exit_code, 2);
 }
 
 TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
