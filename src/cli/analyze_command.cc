@@ -15,6 +15,7 @@
 #include "control/analysis.h"
 #include "control/feedback_loop.h"
 #include "report/atomic_file.h"
+#include "report/plot.h"
 #include "report/process.h"
 #include "scenario/loop_models.h"
 #include "scenario/scenario.h"
@@ -245,12 +246,6 @@ std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
   return reports;
 }
 
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string nyquist_csv(const LoopAnalysis& a) {
   std::ostringstream out;
   out.precision(17);
@@ -262,11 +257,9 @@ std::string nyquist_csv(const LoopAnalysis& a) {
 
 void plot_nyquist(const std::vector<std::pair<std::string, fs::path>>& curves,
                   const std::string& title, const fs::path& png) {
-  const fs::path partial = png.parent_path() / ("." + png.filename().string() + ".partial");
+  const auto quoted = report::gnuplot_quote;
   std::ostringstream g;
-  g << "set terminal pngcairo noenhanced size 900,800 font 'DejaVu Sans,10'\n"
-    << "set output " << quoted(partial.string()) << "\n"
-    << "set datafile separator ','\nset grid\nset size ratio -1\n"
+  g << "set datafile separator ','\nset grid\nset size ratio -1\n"
     << "set xrange [-3:1.5]\nset yrange [-2.5:2.5]\n"
     << "set xlabel 'Re L(jw)'\nset ylabel 'Im L(jw)'\n"
     << "set title " << quoted(title) << "\nplot ";
@@ -279,14 +272,7 @@ void plot_nyquist(const std::vector<std::pair<std::string, fs::path>>& curves,
       << " using 2:(-$3) every ::1 with lines lw 1 dt 2 lc rgb '" << colour << "' notitle, ";
   }
   g << "'-' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title '-1'\n-1,0\ne\n";
-  const int status = report::run_program({"gnuplot"}, g.str());
-  if (status != 0) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
-                             ")");
-  }
-  fs::rename(partial, png);
+  report::gnuplot_png(png, 900, 800, g.str());
 }
 
 }  // namespace

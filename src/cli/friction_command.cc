@@ -28,28 +28,17 @@ struct Options {
 };
 
 void plot_friction(const fs::path& out, const std::string& title, bool hysteresis) {
-  const fs::path png = out / "friction.png";
-  const fs::path partial = out / ".friction.png.partial";
+  const auto quoted = report::gnuplot_quote;
   std::ostringstream g;
-  g << "set terminal pngcairo noenhanced size 1200," << (hysteresis ? 900 : 500)
-    << " font 'DejaVu Sans,10'\nset output '" << partial.string() << "'\n"
-    << "set datafile separator ','\nset grid\nset key off\n";
-  if (hysteresis)
-    g << "set multiplot layout 2,1 title '" << title << "'\n";
-  else
-    g << "set title '" << title << "'\n";
-  g << "set xlabel 'v (m/s)'\nset ylabel 'F (N)'\n"
-    << "plot '" << (out / "curve.csv").string() << "' using 1:2 skip 1 with lines lw 2\n";
+  g << "set datafile separator ','\nset grid\nset key off\n"
+    << (hysteresis ? "set multiplot layout 2,1 title " : "set title ") << quoted(title) << "\n"
+    << "set xlabel 'v (m/s)'\nset ylabel 'F (N)'\n"
+    << "plot " << quoted((out / "curve.csv").string()) << " using 1:2 skip 1 with lines lw 2\n";
   if (hysteresis)
     g << "set xlabel 'x (m)'\nset ylabel 'F (N)'\nset title 'pre-sliding hysteresis'\n"
-      << "plot '" << (out / "hysteresis.csv").string() << "' using 1:2 skip 1 with lines lw 2\n"
-      << "unset multiplot\n";
-  if (report::run_program({"gnuplot"}, g.str()) != 0) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw std::runtime_error(png.string() + ": gnuplot failed");
-  }
-  fs::rename(partial, png);
+      << "plot " << quoted((out / "hysteresis.csv").string())
+      << " using 1:2 skip 1 with lines lw 2\nunset multiplot\n";
+  report::gnuplot_png(out / "friction.png", 1200, hysteresis ? 900 : 500, g.str());
 }
 
 }  // namespace

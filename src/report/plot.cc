@@ -6,30 +6,40 @@
 #include "report/process.h"
 
 namespace sliderlab::report {
-namespace {
+bool plotting_available() {
+  return program_on_path("gnuplot");
+}
 
-std::string quoted(const std::string& text) {
+std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
 
-}  // namespace
-
-bool plotting_available() {
-  return program_on_path("gnuplot");
+void gnuplot_png(const std::filesystem::path& png, int width, int height,
+                 const std::string& commands) {
+  const std::filesystem::path partial =
+      png.parent_path() / ("." + png.filename().string() + ".partial");
+  std::ostringstream g;
+  g << "set terminal pngcairo noenhanced size " << width << "," << height
+    << " font 'DejaVu Sans,10'\nset output " << gnuplot_quote(partial.string()) << "\n"
+    << commands;
+  const int status = run_program({"gnuplot"}, g.str());
+  if (status != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
+                             ")");
+  }
+  std::filesystem::rename(partial, png);
 }
 
 void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
                 const std::filesystem::path& png) {
-  const std::filesystem::path partial =
-      png.parent_path() / ("." + png.filename().string() + ".partial");
   const bool position = tracked == TrackedSignal::position;
   std::ostringstream g;
-  g << "set terminal pngcairo noenhanced size 1200,1000 font 'DejaVu Sans,10'\n"
-    << "set output " << quoted(partial.string()) << "\n"
-    << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
-    << "set multiplot layout 3,1 title " << quoted(title) << "\n";
+  g << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
+    << "set multiplot layout 3,1 title " << gnuplot_quote(title) << "\n";
   struct Panel {
     std::string ylabel;
     std::string reference;  // drawn once, dashed ("" for none)
@@ -46,31 +56,25 @@ void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, Tr
   panels.push_back({"friction (N)", "", {"F", "F_hat"}});
   for (size_t i = 0; i < panels.size(); ++i) {
     const Panel& panel = panels[i];
-    g << "set ylabel " << quoted(panel.ylabel) << "\n"
+    g << "set ylabel " << gnuplot_quote(panel.ylabel) << "\n"
       << (i + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n") << "plot ";
     std::string separator;
     if (!panel.reference.empty()) {
-      g << quoted(cases.front().trace_csv.string()) << " using 't':'" << panel.reference
-        << "' with lines lw 1 dt 2 lc rgb 'black' title " << quoted(panel.reference);
+      g << gnuplot_quote(cases.front().trace_csv.string()) << " using 't':'" << panel.reference
+        << "' with lines lw 1 dt 2 lc rgb 'black' title " << gnuplot_quote(panel.reference);
       separator = ", ";
     }
     for (const PlotCase& c : cases)
       for (const std::string& column : panel.columns) {
-        g << separator << quoted(c.trace_csv.string()) << " using 't':'" << column
-          << "' with lines lw 2 title " << quoted(c.name.empty() ? column : c.name + " " + column);
+        g << separator << gnuplot_quote(c.trace_csv.string()) << " using 't':'" << column
+          << "' with lines lw 2 title "
+          << gnuplot_quote(c.name.empty() ? column : c.name + " " + column);
         separator = ", ";
       }
     g << "\n";
   }
   g << "unset multiplot\n";
-  const int status = run_program({"gnuplot"}, g.str());
-  if (status != 0) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
-                             ")");
-  }
-  std::filesystem::rename(partial, png);
+  gnuplot_png(png, 1200, 1000, g.str());
 }
 
 }  // namespace sliderlab::report
