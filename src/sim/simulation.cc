@@ -54,18 +54,22 @@ bool Simulation::tick(report::Trace& trace) {
   const double p = rig_->position();
   const double v = rig_->velocity();
   const double t_next = static_cast<double>(tick_) * dt;
+  const bool finite = std::isfinite(p) && std::isfinite(v) && std::isfinite(row.u) &&
+                      std::isfinite(row.F) && std::isfinite(f_hat);
+  if (finite && std::abs(p) <= setup_.max_position && std::abs(v) <= setup_.max_velocity)
+    return true;
+  // the message is worded only once the run has left its bounds
   std::ostringstream why;
-  if (!std::isfinite(p) || !std::isfinite(v) || !std::isfinite(row.u) || !std::isfinite(row.F) ||
-      !std::isfinite(f_hat))
+  if (!finite)
     why << "state became non-finite at t = " << t_next << " s";
   else if (std::abs(p) > setup_.max_position)
     why << "|p| = " << std::abs(p) << " m exceeded limits.max_position = " << setup_.max_position
         << " m at t = " << t_next << " s";
-  else if (std::abs(v) > setup_.max_velocity)
+  else
     why << "|v| = " << std::abs(v) << " m/s exceeded limits.max_velocity = " << setup_.max_velocity
         << " m/s at t = " << t_next << " s";
   divergence_ = why.str();
-  return divergence_.empty();
+  return false;
 }
 
 report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
