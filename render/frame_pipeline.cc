@@ -1,6 +1,7 @@
 #include "render/frame_pipeline.h"
 
 #include <cstdio>
+#include <functional>
 
 namespace sliderlab::render {
 
@@ -64,20 +65,19 @@ void FramePipeline::release(int slot) {
   if (--slots_[static_cast<size_t>(slot)].pending == 0) free_.push_back(slot);
 }
 
-void FramePipeline::png_writer() {
+void FramePipeline::drain(std::deque<int>& queue, const std::function<void(const Slot&)>& work) {
   while (true) {
     int slot = -1;
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return stopping_ || !png_queue_.empty(); });
+      changed_.wait(lock, [&] { return stopping_ || !queue.empty(); });
       if (stopping_ || error_) return;
-      slot = png_queue_.front();
-      png_queue_.pop_front();
+      slot = queue.front();
+      queue.pop_front();
     }
-    const Slot& frame = slots_[static_cast<size_t>(slot)];
     std::exception_ptr error;
     try {
-      write_png(frame.image, png_dir_ / png_frame_name(frame.frame));
+      work(slots_[static_cast<size_t>(slot)]);
     } catch (...) {
       error = std::current_exception();
     }
@@ -90,29 +90,14 @@ void FramePipeline::png_writer() {
   }
 }
 
+void FramePipeline::png_writer() {
+  drain(png_queue_, [this](const Slot& frame) {
+    write_png(frame.image, png_dir_ / png_frame_name(frame.frame));
+  });
+}
+
 void FramePipeline::video_writer() {
-  while (true) {
-    int slot = -1;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return stopping_ || !video_queue_.empty(); });
-      if (stopping_ || error_) return;
-      slot = video_queue_.front();
-      video_queue_.pop_front();
-    }
-    std::exception_ptr error;
-    try {
-      video_->write(slots_[static_cast<size_t>(slot)].image.rgb.data());
-    } catch (...) {
-      error = std::current_exception();
-    }
-    {
-      std::lock_guard lock(mutex_);
-      if (error && !error_) error_ = error;
-      release(slot);
-    }
-    changed_.notify_all();
-  }
+  drain(video_queue_, [this](const Slot& frame) { video_->write(frame.image.rgb.data()); });
 }
 
 }  // namespace sliderlab::render

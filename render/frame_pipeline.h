@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -43,6 +44,8 @@ class FramePipeline {
     int frame = -1;
     int pending = 0;  // writers still to see it
   };
+  // takes frames off `queue` and hands each to `work` until stopped or failed
+  void drain(std::deque<int>& queue, const std::function<void(const Slot&)>& work);
   void png_writer();
   void video_writer();
   void release(int slot);  // with mutex_ held
