@@ -17,16 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "report/decimal.h"
+
 extern char** environ;
 
 namespace sliderlab::render {
 namespace {
-
-std::string format_number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 std::string first_line_of(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -93,8 +89,8 @@ FfmpegPipe::FfmpegPipe(const std::filesystem::path& ffmpeg, const std::filesyste
       ffmpeg.string(), "-hide_banner", "-nostats", "-loglevel", "error", "-y",
       // input: raw frames on stdin
       "-f", "rawvideo", "-pixel_format", "rgb24", "-video_size",
-      std::to_string(width) + "x" + std::to_string(height), "-framerate", format_number(fps), "-i",
-      "pipe:0", "-an",
+      std::to_string(width) + "x" + std::to_string(height), "-framerate",
+      report::shortest_decimal(fps), "-i", "pipe:0", "-an",
       // output: H.264 in yuv420p, which browsers and most players need
       "-c:v", "libx264", "-preset", preset, "-crf", "20", "-pix_fmt", "yuv420p", "-movflags",
       "+faststart", "-f", "mp4", output.string()};

@@ -3,14 +3,10 @@
 #include <charconv>
 #include <cstdio>
 
+#include "report/decimal.h"
+
 namespace sliderlab::report {
 namespace {
-
-std::string exact(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
 
 std::string readable(double x) {
   char buffer[32];
@@ -28,10 +24,11 @@ std::string comparison_csv(const std::vector<std::string>& label_columns,
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
     for (const std::string& label : c.labels) out += label + ",";
-    out += exact(m.iae) + "," + exact(m.ise) + "," +
-           (m.settling_time_2pct ? exact(*m.settling_time_2pct) : "") + "," +
-           (m.overshoot_pct ? exact(*m.overshoot_pct) : "") + "," + exact(m.steady_state_error) +
-           "," + exact(m.max_tail_error) + "," + (m.diverged ? "true" : "false") + "\n";
+    out += shortest_decimal(m.iae) + "," + shortest_decimal(m.ise) + "," +
+           (m.settling_time_2pct ? shortest_decimal(*m.settling_time_2pct) : "") + "," +
+           (m.overshoot_pct ? shortest_decimal(*m.overshoot_pct) : "") + "," +
+           shortest_decimal(m.steady_state_error) + "," + shortest_decimal(m.max_tail_error) + "," +
+           (m.diverged ? "true" : "false") + "\n";
   }
   return out;
 }

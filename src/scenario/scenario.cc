@@ -16,6 +16,7 @@
 #include "control/observer_function.h"
 #include "control/smith_position.h"
 #include "control/smith_velocity.h"
+#include "report/decimal.h"
 #include "scenario/loop_models.h"
 
 namespace sliderlab::scenario {
@@ -49,12 +50,6 @@ class Sources {
 
 [[noreturn]] void fail(const Sources& sources, const std::string& key, const std::string& what) {
   throw ScenarioError(sources.of(key) + ": " + key + ": " + what);
-}
-
-std::string format_number(double x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
 }
 
 double parse_number(const std::string& text, const std::string& key, const Sources& sources) {
@@ -96,7 +91,7 @@ struct Codec<double> {
   static double parse(const std::string& t, const std::string& k, const Sources& s) {
     return parse_number(t, k, s);
   }
-  static std::string show(double x) { return format_number(x); }
+  static std::string show(double x) { return report::shortest_decimal(x); }
 };
 template <>
 struct Codec<std::optional<double>> {
@@ -105,7 +100,7 @@ struct Codec<std::optional<double>> {
     return parse_number(t, k, s);
   }
   static std::string show(const std::optional<double>& x) {
-    return x ? format_number(*x) : std::string();
+    return x ? report::shortest_decimal(*x) : std::string();
   }
 };
 template <>
@@ -384,8 +379,8 @@ int whole_ticks(double seconds, double dt, const Sources& sources, const std::st
   const double rounded = std::round(ticks);
   if (std::abs(ticks - rounded) > 1e-9 * std::max(1.0, ticks))
     fail(sources, key,
-         format_number(seconds) + " s is not a whole number of ticks of dt = " + format_number(dt) +
-             " s");
+         report::shortest_decimal(seconds) +
+             " s is not a whole number of ticks of dt = " + report::shortest_decimal(dt) + " s");
   return static_cast<int>(rounded);
 }
 
@@ -437,8 +432,10 @@ void validate(Scenario& s, const Sources& src) {
   // the trace holds every tick in memory (about 100 bytes each)
   require(s.duration / s.dt <= 1e7, src, "scenario.duration",
           "more than 1e7 ticks of dt; shorten the run or raise dt");
-  require(s.mass > 0, src, "plant.mass", "must be > 0 (got " + format_number(s.mass) + ")");
-  require(s.delay >= 0, src, "plant.delay", "must be >= 0 (got " + format_number(s.delay) + ")");
+  require(s.mass > 0, src, "plant.mass",
+          "must be > 0 (got " + report::shortest_decimal(s.mass) + ")");
+  require(s.delay >= 0, src, "plant.delay",
+          "must be >= 0 (got " + report::shortest_decimal(s.delay) + ")");
   whole_ticks(s.delay, s.dt, src, "plant.delay");
   if (s.model_mass) require(*s.model_mass > 0, src, "controller.model_mass", "must be > 0");
   if (s.model_delay) {
@@ -544,8 +541,9 @@ std::string resolved_ini(const Scenario& s) {
       const auto* model = friction::find_model(s.friction_model);
       for (const auto& spec : model->parameters) {
         const auto it = s.friction_parameters.find(spec.key);
-        emit("friction." + spec.key,
-             it != s.friction_parameters.end() ? it->second : format_number(spec.default_value));
+        emit("friction." + spec.key, it != s.friction_parameters.end()
+                                         ? it->second
+                                         : report::shortest_decimal(spec.default_value));
       }
     }
   }
@@ -609,7 +607,7 @@ std::vector<KeyInfo> all_keys() {
         for (const auto& model : friction::all_models())
           for (const auto& p : model.parameters)
             if ("friction." + p.key == key) used_by += (used_by.empty() ? "" : ", ") + model.name;
-        keys.push_back({key, format_number(spec.default_value), spec.unit,
+        keys.push_back({key, report::shortest_decimal(spec.default_value), spec.unit,
                         spec.meaning + " (" + used_by + "); a number or an expression in t"});
       }
     }
@@ -640,17 +638,19 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
   friction::ParameterValues values;
   for (const friction::ParameterSpec& spec : model.parameters) {
     const auto given = s.friction_parameters.find(spec.key);
-    const std::string text =
-        given != s.friction_parameters.end() ? given->second : format_number(spec.default_value);
+    const std::string text = given != s.friction_parameters.end()
+                                 ? given->second
+                                 : report::shortest_decimal(spec.default_value);
     const bool force_like = spec.unit.find('N') != std::string::npos;
     if (normal_load == 1.0 || !force_like) {
       values.set(spec.key, friction::Coefficient::parse(text));
       continue;
     }
     const friction::Coefficient c = friction::Coefficient::parse(text);
-    values.set(spec.key, c.is_constant() ? friction::Coefficient(c(0.0) * normal_load)
-                                         : friction::Coefficient::parse(
-                                               "(" + text + ")*" + format_number(normal_load)));
+    values.set(spec.key, c.is_constant()
+                             ? friction::Coefficient(c(0.0) * normal_load)
+                             : friction::Coefficient::parse("(" + text + ")*" +
+                                                            report::shortest_decimal(normal_load)));
   }
   return friction::make_model(model, values, mode);
 }
