@@ -3,5 +3,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/deps.sh"
-cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DSLIDERLAB_WERROR=ON >/dev/null
+launcher=()
+# a compiler cache makes rebuilds of a fresh clone cheap when one is installed
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DSLIDERLAB_WERROR=ON "${launcher[@]}" >/dev/null
 cmake --build "$here/build" -j"$(nproc)" "$@"

@@ -6,7 +6,7 @@ packages=(
   libbullet-dev libeigen3-dev libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
-  ffmpeg gnuplot-nox clang-format
+  ffmpeg gnuplot-nox clang-format ccache
 )
 missing=()
 for p in "${packages[@]}"; do

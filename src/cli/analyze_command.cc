@@ -29,11 +29,6 @@ using control::LoopModel;
 
 namespace {
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 struct Options {
   std::string scenario;
   std::string out;

@@ -5,10 +5,17 @@
 
 #include <boost/program_options.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace sliderlab::cli {
+
+// A command line that cannot be used as given: exit 2 with this one-line message.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct CommandLine {
   boost::program_options::variables_map options;

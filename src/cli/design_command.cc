@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli/command_line.h"
 #include "scenario/scenario.h"
 
 namespace sliderlab::cli {
@@ -17,11 +18,6 @@ using control::LoopDesign;
 using control::LoopDesignSpec;
 
 namespace {
-
-// thrown for a usage error that names its option
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 nlohmann::json tf_json(const control::TransferFunction& tf) {
   return {{"num", tf.num.descending()}, {"den", tf.den.descending()}};

@@ -80,11 +80,6 @@ std::string case_names() {
   return names;
 }
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 std::vector<std::string> split(const std::string& list, char separator) {
   std::vector<std::string> parts;
   size_t start = 0;
