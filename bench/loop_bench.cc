@@ -42,8 +42,8 @@ void WholeLoopScenario41(benchmark::State& state) {
   const auto scenario =
       sliderlab::scenario::load(SLIDERLAB_SOURCE_DIR "/scenarios/thesis/4_1_step.ini");
   for (auto _ : state) {
-    sliderlab::sim::Simulation simulation(sliderlab::scenario::build_simulation(scenario));
-    const auto result = simulation.run();
+    const auto result =
+        sliderlab::sim::Simulation(sliderlab::scenario::build_simulation(scenario)).run();
     benchmark::DoNotOptimize(result.trace.rows.back().p);
   }
   state.SetItemsProcessed(state.iterations() * kTicks);

@@ -20,8 +20,7 @@ inline scenario::Scenario load_scenario(const std::string& ini,
 }
 
 inline sim::RunResult run(const scenario::Scenario& s) {
-  sim::Simulation simulation(scenario::build_simulation(s));
-  return simulation.run();
+  return sim::Simulation(scenario::build_simulation(s)).run();
 }
 
 inline sim::RunResult run_file(const std::string& relative_path,

@@ -211,13 +211,13 @@ nlohmann::json to_json(const LoopReport& r) {
 std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
   const scenario::ScenarioLoops loops = scenario::loop_models(s);
   std::vector<LoopReport> reports;
-  if (s.controller_type == "smith") {
+  if (s.controller_type == scenario::ControllerType::smith) {
     reports.push_back({control::analyze(loops.velocity), {}, "", {}, {}, false, false});
     if (loops.position)
       reports.push_back({control::analyze(*loops.position), {}, "", {}, {}, false, false});
     return reports;
   }
-  const bool integral = s.controller_type == "pi-pi";
+  const bool integral = s.controller_type == scenario::ControllerType::pi_pi;
   const auto gains = [&](const scenario::LoopSpec& loop) {
     return integral ? std::vector<double>{loop.P, loop.I} : std::vector<double>{loop.P};
   };
@@ -316,8 +316,8 @@ int analyze_main(const std::vector<std::string>& args) {
   if (options.json) {
     for (const auto& j : all) text << j.dump() << "\n";
   } else {
-    text << "scenario " << s.name << ": " << s.controller_type << ", " << s.control_mode
-         << " control, M = " << s.mass << " kg, Td = " << s.delay
+    text << "scenario " << s.name << ": " << util::enum_name(s.controller_type) << ", "
+         << util::enum_name(s.control_mode) << " control, M = " << s.mass << " kg, Td = " << s.delay
          << " s (model M = " << s.model_mass.value_or(s.mass)
          << " kg, Td = " << s.model_delay.value_or(s.delay)
          << " s); linear model, no friction, no observer\n";

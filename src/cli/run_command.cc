@@ -192,8 +192,7 @@ CommonOptions parse_common(const std::vector<std::string>& args, Mode mode) {
 }
 
 report::TrackedSignal tracked_signal(const scenario::Scenario& s) {
-  return s.control_mode == "position" ? report::TrackedSignal::position
-                                      : report::TrackedSignal::velocity;
+  return s.position_mode() ? report::TrackedSignal::position : report::TrackedSignal::velocity;
 }
 
 struct CaseRun {
@@ -205,8 +204,7 @@ struct CaseRun {
 
 CaseRun simulate(const std::string& name, scenario::Scenario s) {
   CaseRun run{name, std::move(s), {}, {}};
-  sim::Simulation simulation(scenario::build_simulation(run.scenario));
-  run.result = simulation.run();
+  run.result = sim::Simulation(scenario::build_simulation(run.scenario)).run();
   run.metrics = sim::measure(run.result, tracked_signal(run.scenario), run.scenario.delay);
   return run;
 }
@@ -236,12 +234,13 @@ void print_summary(const CaseRun& run, const fs::path& dir) {
   std::printf("%s%s%s\n", run.scenario.name.c_str(), run.name.empty() ? "" : " / ",
               run.name.c_str());
   if (!run.scenario.description.empty()) std::printf("  %s\n", run.scenario.description.c_str());
-  const bool open_loop = run.scenario.controller_type == "open_loop";
+  const bool open_loop = run.scenario.controller_type == scenario::ControllerType::open_loop;
   std::printf("  %s, %s friction (%s), observer %s, %.4g s at dt = %.4g s\n",
               open_loop  ? "open-loop drive"
               : position ? "position control"
                          : "velocity control",
-              run.scenario.friction_model.c_str(), run.scenario.zero_speed.c_str(),
+              run.scenario.friction_model.c_str(),
+              std::string(util::enum_name(run.scenario.zero_speed)).c_str(),
               run.scenario.observer_enabled ? "on" : "off", run.scenario.duration, run.scenario.dt);
   std::printf("  IAE %.5g   ISE %.5g", m.iae, m.ise);
   if (m.overshoot_pct)

@@ -7,16 +7,6 @@
 
 namespace sliderlab::friction {
 
-ZeroSpeedMode parse_zero_speed_mode(const std::string& text) {
-  if (text == "naive") return ZeroSpeedMode::naive;
-  if (text == "stick") return ZeroSpeedMode::stick;
-  throw std::invalid_argument("'" + text + "' is not a zero-speed mode (naive | stick)");
-}
-
-std::string to_string(ZeroSpeedMode mode) {
-  return mode == ZeroSpeedMode::naive ? "naive" : "stick";
-}
-
 StaticFriction::StaticFriction(std::unique_ptr<StaticFrictionLaw> law, ZeroSpeedMode mode,
                                double rest_band)
     : law_(std::move(law)), mode_(mode), rest_band_(rest_band) {}

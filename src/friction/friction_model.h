@@ -6,8 +6,11 @@
 // per tick; dynamic models advance their own state there.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
+
+#include "util/enum_codec.h"
 
 namespace sliderlab::friction {
 
@@ -62,8 +65,9 @@ enum class ZeroSpeedMode {
   stick,  // at rest friction balances the applied force up to break-away: no creep
 };
 
-ZeroSpeedMode parse_zero_speed_mode(const std::string& text);  // throws std::invalid_argument
-std::string to_string(ZeroSpeedMode mode);
+constexpr std::array<util::EnumName<ZeroSpeedMode>, 2> enum_names(ZeroSpeedMode) {
+  return {{{ZeroSpeedMode::naive, "naive"}, {ZeroSpeedMode::stick, "stick"}}};
+}
 
 // Wraps a static law with a zero-speed mode. In stick mode a tick counts as rest when
 // |v| < rest_band or the kinetic law would carry v through zero within the tick; then the

@@ -5,7 +5,8 @@
 namespace sliderlab::scenario {
 
 control::TransferFunction baseline_controller(const Scenario& s, const LoopSpec& loop) {
-  return control::FeedbackLoop::pi(loop.P, s.controller_type == "pi-pi" ? loop.I : 0.0);
+  return control::FeedbackLoop::pi(loop.P,
+                                   s.controller_type == ControllerType::pi_pi ? loop.I : 0.0);
 }
 
 double baseline_force_scale(const Scenario& s) {
@@ -15,8 +16,8 @@ double baseline_force_scale(const Scenario& s) {
 ScenarioLoops loop_models(const Scenario& s) {
   const control::PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
                                   s.model_delay.value_or(s.delay)};
-  const bool position = s.control_mode == "position";
-  if (s.controller_type == "smith") {
+  const bool position = s.position_mode();
+  if (s.controller_type == ControllerType::smith) {
     const auto designed = design_loops(s);
     const control::LoopDesign& v = designed.front().design;
     ScenarioLoops loops{control::smith_velocity_loop(v.C0, plant), {}, {}};
@@ -24,10 +25,10 @@ ScenarioLoops loop_models(const Scenario& s) {
       loops.position = control::smith_position_loop(designed.back().design.C0, v.C0, v.T0, plant);
     return loops;
   }
-  if (s.controller_type != "p-p" && s.controller_type != "pi-pi")
-    throw ScenarioError((s.file.empty() ? std::string("scenario") : s.file.string()) +
-                        ": controller.type: '" + s.controller_type +
-                        "' has no feedback loop to analyse (smith, p-p or pi-pi)");
+  if (s.controller_type == ControllerType::open_loop)
+    throw ScenarioError(s.file.empty() ? std::string("scenario") : s.file.string(),
+                        "controller.type",
+                        "'open_loop' has no feedback loop to analyse (smith, p-p or pi-pi)");
   const control::TransferFunction cv = baseline_controller(s, s.velocity_loop);
   const double scale = baseline_force_scale(s);
   ScenarioLoops loops{control::classical_velocity_loop(cv, scale, plant), {}, {}};

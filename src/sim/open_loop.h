@@ -8,29 +8,34 @@
 // The force goes through the actuator's delay like any command.
 #pragma once
 
-#include <string>
+#include <array>
 
 #include "control/cascade.h"
+#include "util/enum_codec.h"
 
 namespace sliderlab::sim {
 
+enum class DriveSignal { constant, ramp, sine };
+constexpr std::array<util::EnumName<DriveSignal>, 3> enum_names(DriveSignal) {
+  return {{{DriveSignal::constant, "constant"},
+           {DriveSignal::ramp, "ramp"},
+           {DriveSignal::sine, "sine"}}};
+}
+
 struct DriveSpec {
-  std::string signal = "constant";  // constant | ramp | sine
-  double amplitude = 0.0;           // N
-  double rate = 0.0;                // N/s
-  double frequency = 1.0;           // rad/s
-  double start = 0.0;               // s
+  DriveSignal signal = DriveSignal::constant;
+  double amplitude = 0.0;  // N
+  double rate = 0.0;       // N/s
+  double frequency = 1.0;  // rad/s
+  double start = 0.0;      // s
 };
 
 class OpenLoopDrive final : public control::ForceController {
  public:
-  // Throws std::invalid_argument naming the signal when it is unknown.
-  explicit OpenLoopDrive(DriveSpec spec);
+  explicit OpenLoopDrive(DriveSpec spec) : spec_(spec) {}
   double force(double t) const;
   double command(const control::Measurement& m) override { return force(m.t); }
   void reset() override {}
-
-  static std::string signals() { return "constant | ramp | sine"; }
 
  private:
   DriveSpec spec_;

@@ -16,9 +16,10 @@ class btDynamicsWorld;
 
 namespace sliderlab::sim {
 
+// No physical defaults here: the scenario (scenario/spec.h) states them once.
 struct RigParameters {
-  double mass = 5.0;              // kg
-  double dt = 1e-3;               // tick, s
+  double mass = 0;                // kg, > 0
+  double dt = 0;                  // tick, s, > 0
   double initial_position = 0.0;  // m
   double initial_velocity = 0.0;  // m/s
   double box_length = 0.2;        // along the rail, m (for inertia and rendering only)

@@ -9,35 +9,44 @@
 //   square    offset + amplitude sgn(sin(2 pi (t - start)/period))
 #pragma once
 
-#include <string>
+#include <array>
+
+#include "util/enum_codec.h"
 
 namespace sliderlab::sim {
 
+enum class SignalShape { zero, step, ramp, triangle, sine, square };
+constexpr std::array<util::EnumName<SignalShape>, 6> enum_names(SignalShape) {
+  using enum SignalShape;
+  return {{{zero, "zero"},
+           {step, "step"},
+           {ramp, "ramp"},
+           {triangle, "triangle"},
+           {sine, "sine"},
+           {square, "square"}}};
+}
+
 struct SignalSpec {
-  std::string shape = "zero";  // zero | step | ramp | triangle | sine | square
-  double amplitude = 1.0;      // m, m/s or N
-  double offset = 0.0;         // value before start and added after
-  double start = 0.0;          // s
-  double slope = 1.0;          // ramp rate, unit/s
-  double period = 20.0;        // triangle and square period, s
-  double frequency = 1.0;      // sine, rad/s
-  double phase = 0.0;          // sine, rad
+  SignalShape shape = SignalShape::zero;
+  double amplitude = 1.0;  // m, m/s or N
+  double offset = 0.0;     // value before start and added after
+  double start = 0.0;      // s
+  double slope = 1.0;      // ramp rate, unit/s
+  double period = 20.0;    // triangle and square period, s
+  double frequency = 1.0;  // sine, rad/s
+  double phase = 0.0;      // sine, rad
 };
 
 class Signal {
  public:
   Signal() = default;
-  // Throws std::invalid_argument naming the field for an unknown shape or bad period.
+  // Throws util::FieldError("period") for a periodic shape without a positive period.
   explicit Signal(SignalSpec spec);
   double operator()(double t) const;
   const SignalSpec& spec() const { return spec_; }
 
-  static std::string shapes() { return "zero | step | ramp | triangle | sine | square"; }
-
  private:
-  enum class Shape { zero, step, ramp, triangle, sine, square };
   SignalSpec spec_;
-  Shape shape_ = Shape::zero;
 };
 
 }  // namespace sliderlab::sim

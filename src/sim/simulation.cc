@@ -80,7 +80,7 @@ report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
   return m;
 }
 
-RunResult Simulation::run() {
+RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
   while (tick_ < ticks_total_) {

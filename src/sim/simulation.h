@@ -7,6 +7,7 @@
 // its hook. Plant: M v' = u(t-Td) + F_hat(t-Td) - F(v) + d(t).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "report/trace.h"
 #include "sim/rig.h"
 #include "sim/signal.h"
+#include "util/enum_codec.h"
 
 namespace sliderlab::sim {
 
@@ -25,16 +27,23 @@ enum class CompensationPlacement {
   command,   // F_hat joins the command before the delay (thesis, Fig. 1.1)
   actuator,  // F_hat acts at the actuator, after the delay
 };
+constexpr std::array<util::EnumName<CompensationPlacement>, 2> enum_names(CompensationPlacement) {
+  return {
+      {{CompensationPlacement::command, "command"}, {CompensationPlacement::actuator, "actuator"}}};
+}
 
 enum class ObserverInput {
   delayed,    // u(t - Td), the modified observer (Fig. 3.6)
   undelayed,  // u(t), the original observer (Fig. 3.5)
 };
+constexpr std::array<util::EnumName<ObserverInput>, 2> enum_names(ObserverInput) {
+  return {{{ObserverInput::delayed, "delayed"}, {ObserverInput::undelayed, "undelayed"}}};
+}
 
 struct SimulationSetup {
   RigParameters rig;
-  int delay_ticks = 200;  // actuator's transport delay, ticks
-  double duration = 20;   // s
+  int delay_ticks = 0;  // actuator's transport delay, ticks
+  double duration = 0;  // s
   std::unique_ptr<friction::FrictionModel> friction;
   std::unique_ptr<control::ForceController> controller;
   std::unique_ptr<control::FrictionEstimator> observer;  // null: no estimate
@@ -61,7 +70,9 @@ report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
 class Simulation {
  public:
   explicit Simulation(SimulationSetup setup);
-  RunResult run();
+  // The whole run, once: a simulation is used up by it (call on an rvalue,
+  // `Simulation(setup).run()`), so no run can start from a finished state.
+  RunResult run() &&;
   // one tick; returns false once diverged (the row of the failing tick is recorded)
   bool tick(report::Trace& trace);
   long ticks_total() const { return ticks_total_; }

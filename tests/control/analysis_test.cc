@@ -216,7 +216,7 @@ double envelope(const sim::RunResult& r, bool position, double from, double to) 
 // below the critical gain the run settles, above it the error grows (or the run diverges)
 void expect_simulation_agrees(const scenario::Scenario& s, bool stable) {
   const sim::RunResult r = testing::run(s);
-  const bool position = s.control_mode == "position";
+  const bool position = s.position_mode();
   const double early = envelope(r, position, 5, 15);
   const double late = envelope(r, position, s.duration - 10, s.duration);
   if (stable) {

@@ -180,7 +180,7 @@ void PrintTo(const SlipCase& c, std::ostream* out) {
 }
 
 std::string slip_label(const ::testing::TestParamInfo<SlipCase>& info) {
-  return info.param.label + "_" + to_string(info.param.mode);
+  return info.param.label + "_" + std::string(util::enum_name(info.param.mode));
 }
 
 std::vector<SlipCase> slip_cases() {

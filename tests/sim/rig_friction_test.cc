@@ -19,9 +19,7 @@ double drive(double t) {
 void compare(const std::string& name, friction::ZeroSpeedMode mode) {
   const friction::ModelInfo& info = *friction::find_model(name);
   const double mass = 5.0, dt = 1e-3;
-  sim::RigParameters parameters;
-  parameters.mass = mass;
-  parameters.dt = dt;
+  const sim::RigParameters parameters{.mass = mass, .dt = dt};
   sim::Rig rig(parameters, friction::make_model(info, {}, mode));
   auto model = friction::make_model(info, {}, mode);
   double x = 0, v = 0;
@@ -55,8 +53,8 @@ std::vector<std::string> model_names() {
 INSTANTIATE_TEST_SUITE_P(EveryModel, RigFriction, ::testing::ValuesIn(model_names()));
 
 TEST(Rig, SlidesFreelyWithoutFrictionAndNeverSleeps) {
-  sim::RigParameters parameters;
-  parameters.initial_velocity = 0.01;  // below Bullet's sleeping threshold
+  const sim::RigParameters parameters{
+      .mass = 5.0, .dt = 1e-3, .initial_velocity = 0.01};  // below Bullet's sleeping threshold
   sim::Rig rig(parameters, friction::make_model(*friction::find_model("none"), {},
                                                 friction::ZeroSpeedMode::naive));
   for (int k = 0; k < 5000; ++k) rig.step(0.0);

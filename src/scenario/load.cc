@@ -1,0 +1,195 @@
+#include "scenario/load.h"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "scenario/keys.h"
+#include "scenario/sources.h"
+#include "scenario/validate.h"
+
+namespace sliderlab::scenario {
+namespace po = boost::program_options;
+
+namespace {
+
+// one instance for the program: parsed options keep a pointer to it
+const po::options_description& description() {
+  static const po::options_description d = [] {
+    po::options_description all;
+    for (const Binding& b : bindings()) all.add_options()(b.key.c_str(), po::value<std::string>());
+    for (const auto& [key, spec] : friction_keys())
+      all.add_options()(key.c_str(), po::value<std::string>());
+    return all;
+  }();
+  return d;
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_key_message(std::string key) {
+  while (!key.empty() && key.front() == '-') key.erase(key.begin());
+  key = key.substr(0, key.find('='));
+  std::string best;
+  size_t best_distance = 4;
+  for (const auto& info : all_keys()) {
+    const size_t distance = edit_distance(key, info.key);
+    if (distance < best_distance) best_distance = distance, best = info.key;
+  }
+  return "unknown key '" + key + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
+}
+
+// an error quoting a binary file stays one readable line
+std::string printable(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f) c = '?';
+  return text;
+}
+
+// parses one source, remembering which keys it gave
+po::parsed_options parse_source(const std::string& source, std::istream* file,
+                                const std::vector<std::string>* args, Sources& sources) {
+  const po::options_description& d = description();
+  try {
+    po::parsed_options parsed = file ? po::parse_config_file(*file, d, false)
+                                     : po::command_line_parser(*args)
+                                           .options(d)
+                                           .style(po::command_line_style::default_style &
+                                                  ~po::command_line_style::allow_guessing)
+                                           .run();
+    std::set<std::string> seen;
+    for (const auto& option : parsed.options) {
+      if (!option.position_key && option.string_key.empty()) continue;
+      if (option.position_key >= 0)
+        throw ScenarioError(source + ": unexpected argument '" +
+                            (option.value.empty() ? "" : option.value.front()) + "'");
+      if (!seen.insert(option.string_key).second)
+        throw ScenarioError(source, option.string_key, "given more than once");
+      sources.note(option.string_key, source);
+    }
+    return parsed;
+  } catch (const po::unknown_option& e) {
+    throw ScenarioError(source + ": " + unknown_key_message(e.get_option_name()));
+  } catch (const po::error& e) {
+    throw ScenarioError(source + ": " + printable(e.what()));
+  }
+}
+
+// opens a file to parse; a folder opens as an empty stream, so it is refused by name
+std::ifstream open_file(const std::filesystem::path& path, const std::string& what) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw ScenarioError(path.string() + ": is a folder, not a " + what + " file");
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path.string() + ": cannot open " + what + " file");
+  return in;
+}
+
+po::parsed_options parse_file(const std::filesystem::path& path, const std::string& what,
+                              Sources& sources) {
+  std::ifstream in = open_file(path, what);
+  return parse_source(path.string(), &in, nullptr, sources);
+}
+
+std::vector<std::string> overrides_as_args(const LoadOptions& options) {
+  std::vector<std::string> args;
+  for (const auto& [key, value] : options.overrides) args.push_back("--" + key + "=" + value);
+  return args;
+}
+
+// the rig file a scenario names: its keys join the sources below the scenario's
+void load_rig(Scenario& s, po::variables_map& vm, const std::string& scenario_source,
+              const std::filesystem::path& scenario_path, Sources& sources) {
+  const std::string rig = vm["scenario.rig"].as<std::string>();
+  const bool from_file = sources.of("scenario.rig") == scenario_source;
+  const std::filesystem::path base = from_file ? scenario_path.parent_path() : "";
+  s.rig_file = base / rig;
+  Sources rig_sources;
+  const auto parsed = parse_file(s.rig_file, "rig", rig_sources);
+  for (const auto& option : parsed.options) {
+    const std::string& key = option.string_key;
+    if (key.rfind("plant.", 0) != 0 && key.rfind("friction.", 0) != 0)
+      throw ScenarioError(s.rig_file.string(), key,
+                          "a rig file sets only [plant] and [friction] keys");
+    sources.note(key, s.rig_file.string());
+  }
+  po::store(parsed, vm);
+}
+
+// A rig's parameters for its own model stay unused when a stronger source switches the
+// model; given alongside the switch, or above it, they are a mistake.
+void drop_switched_away_parameters(Scenario& s, const Sources& sources) {
+  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
+  for (auto it = s.friction_parameters.begin(); it != s.friction_parameters.end();) {
+    const std::string key = "friction." + it->first;
+    const bool used = std::any_of(model.parameters.begin(), model.parameters.end(),
+                                  [&](const auto& p) { return p.key == it->first; });
+    if (used) {
+      ++it;
+      continue;
+    }
+    sources.require(sources.rank(key) > sources.rank("friction.model"), key,
+                    "not a parameter of model '" + model.name + "'");
+    it = s.friction_parameters.erase(it);
+  }
+}
+
+Scenario load_sources(std::istream* scenario_stream, const std::string& scenario_source,
+                      const std::filesystem::path& scenario_path, const LoadOptions& options) {
+  Sources sources;
+  po::variables_map vm;
+  const auto overrides = overrides_as_args(options);
+  po::store(parse_source(options.overrides_source, nullptr, &overrides, sources), vm);
+  po::store(parse_source("command line", nullptr, &options.command_line, sources), vm);
+  if (scenario_stream)
+    po::store(parse_source(scenario_source, scenario_stream, nullptr, sources), vm);
+
+  Scenario s;
+  s.file = scenario_path;
+  if (vm.count("scenario.rig")) load_rig(s, vm, scenario_source, scenario_path, sources);
+
+  const auto& friction = friction_keys();
+  for (const auto& [key, value] : vm) {
+    const std::string& text_value = value.as<std::string>();
+    if (friction.count(key)) {
+      s.friction_parameters[key.substr(std::string("friction.").size())] = text_value;
+      continue;
+    }
+    for (const Binding& b : bindings())
+      if (b.key == key && b.assign) b.assign(s, text_value, sources);
+  }
+  drop_switched_away_parameters(s, sources);
+  validate(s, sources);
+  s.resolved_ini = resolved_ini(s);
+  return s;
+}
+
+}  // namespace
+
+Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
+  std::ifstream in = open_file(file, "scenario");
+  return load_sources(&in, file.string(), file, options);
+}
+
+Scenario load_text(const std::string& ini, const std::string& source_name,
+                   const LoadOptions& options) {
+  std::istringstream in(ini);
+  return load_sources(&in, source_name, std::filesystem::path(source_name), options);
+}
+
+}  // namespace sliderlab::scenario

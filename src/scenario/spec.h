@@ -1,0 +1,139 @@
+// An experiment as data: the rig, the loop designs, the observer, the signals.
+//
+// Every field carries its unit and its default, stated here once; a scenario file names
+// only what it changes. Choices are enums with one name table each (util/enum_codec.h):
+// text becomes an enum at the key table (keys.h) and nowhere else.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "friction/friction_model.h"
+#include "sim/open_loop.h"
+#include "sim/signal.h"
+#include "sim/simulation.h"
+#include "util/enum_codec.h"
+
+namespace sliderlab::scenario {
+
+// Bad input, worded as "SOURCE: KEY: what" (SOURCE a file or "command line"); key() names
+// the key it blames ("" for a file that cannot be read at all).
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(const std::string& source, const std::string& key, const std::string& what)
+      : std::runtime_error(source + ": " + (key.empty() ? "" : key + ": ") + what), key_(key) {}
+  // a message already worded in full, blaming no single key
+  explicit ScenarioError(const std::string& message) : std::runtime_error(message) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+enum class ControllerType { smith, p_p, pi_pi, open_loop };
+constexpr std::array<util::EnumName<ControllerType>, 4> enum_names(ControllerType) {
+  using enum ControllerType;
+  return {{{smith, "smith"}, {p_p, "p-p"}, {pi_pi, "pi-pi"}, {open_loop, "open_loop"}}};
+}
+
+enum class ControlMode { position, velocity };
+constexpr std::array<util::EnumName<ControlMode>, 2> enum_names(ControlMode) {
+  return {{{ControlMode::position, "position"}, {ControlMode::velocity, "velocity"}}};
+}
+
+enum class ObserverType { adaptive, fixed };
+constexpr std::array<util::EnumName<ObserverType>, 2> enum_names(ObserverType) {
+  return {{{ObserverType::adaptive, "adaptive"}, {ObserverType::fixed, "fixed"}}};
+}
+
+// the plant a position design assumes
+enum class LoopPlant {
+  integrator,     // the velocity loop taken as ideal (the thesis)
+  velocity_loop,  // its true plant T0v e^{-Td s}/s
+};
+constexpr std::array<util::EnumName<LoopPlant>, 2> enum_names(LoopPlant) {
+  return {{{LoopPlant::integrator, "integrator"}, {LoopPlant::velocity_loop, "velocity_loop"}}};
+}
+
+enum class FrictionGivenAs {
+  force,        // parameters in N
+  coefficient,  // force-like parameters per newton of normal load M g (F = mu N)
+};
+constexpr std::array<util::EnumName<FrictionGivenAs>, 2> enum_names(FrictionGivenAs) {
+  return {{{FrictionGivenAs::force, "force"}, {FrictionGivenAs::coefficient, "coefficient"}}};
+}
+
+struct LoopSpec {
+  std::string objective = "step";               // see control::DesignObjective::parse
+  double K = 1.0;                               // closed-loop pole placement, 1/s
+  std::optional<double> alpha4 = std::nullopt;  // free coefficient of Q's denominator, 1/s
+  std::optional<double> alpha5 = std::nullopt;  // free coefficient of Q's denominator, 1/s^2
+  std::optional<double> wd = std::nullopt;      // rejected sinusoid's frequency, rad/s
+  LoopPlant plant = LoopPlant::integrator;      // position loop only
+  // classical baselines (controller.type p-p or pi-pi): C = P or (P s + I)/s
+  double P = 1.0;
+  double I = 0.0;
+  // velocity loop only: the force is M C(e) (gains on the mass-normalised plant 1/s)
+  // rather than C(e) (gains on the physical plant 1/(M s))
+  bool mass_normalised = true;
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  std::string description;
+  std::filesystem::path file;      // the scenario file ("" when built in code)
+  std::filesystem::path rig_file;  // resolved rig file ("" for none)
+  double duration = 20.0;          // s
+  double dt = 1e-3;                // tick, s
+
+  double mass = 5.0;      // kg
+  double delay = 0.2;     // actuator transport delay, s
+  double gravity = 9.81;  // m/s^2, for the normal load of coefficient-form friction
+
+  std::string friction_model = "thesis";  // a name of the friction registry
+  friction::ZeroSpeedMode zero_speed = friction::ZeroSpeedMode::naive;
+  FrictionGivenAs friction_given_as = FrictionGivenAs::force;
+  std::map<std::string, std::string> friction_parameters;  // key -> text, as given
+
+  ControllerType controller_type = ControllerType::smith;
+  ControlMode control_mode = ControlMode::position;
+  std::optional<double> model_mass;   // controller's model of M, kg (default: mass)
+  std::optional<double> model_delay;  // controller's model of Td, s (default: delay)
+  LoopSpec velocity_loop{.K = 1.0, .P = 4.0};
+  LoopSpec position_loop{.K = 3.0, .P = 0.75};
+
+  bool observer_enabled = true;
+  ObserverType observer_type = ObserverType::adaptive;
+  double fixed_error = 0.0;                 // fixed compensation's identification error
+  std::string observer_function = "power";  // a name of the observer-function registry
+  double observer_k = 5.0;
+  double observer_mu = 1.2;
+  double observer_n = 1.0;
+  sim::ObserverInput observer_input = sim::ObserverInput::delayed;
+  sim::CompensationPlacement compensation = sim::CompensationPlacement::command;
+  double observer_initial_estimate = 0.0;  // N
+
+  sim::SignalSpec position_reference{.shape = sim::SignalShape::step};
+  sim::SignalSpec velocity_reference;
+  sim::SignalSpec disturbance;
+
+  sim::DriveSpec drive;  // controller.type = open_loop
+
+  double initial_position = 0.0;  // m
+  double initial_velocity = 0.0;  // m/s
+  double max_position = 1e3;      // m
+  double max_velocity = 1e3;      // m/s
+
+  // every key with its final value, as INI text (for the run's record)
+  std::string resolved_ini;
+
+  bool position_mode() const { return control_mode == ControlMode::position; }
+  double controller_mass() const { return model_mass.value_or(mass); }
+  double controller_delay() const { return model_delay.value_or(delay); }
+};
+
+}  // namespace sliderlab::scenario
