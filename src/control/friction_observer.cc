@@ -16,6 +16,8 @@ void FrictionObserver::reset(double v0) {
 }
 
 void FrictionObserver::update(double v, double u_obs) {
+  // a body held at rest over the tick excites nothing: z stays (and g'(0) may be infinite)
+  if (v == 0.0 && v_ == 0.0) return;
   const double dv = v - v_;
   // secant slope; the derivative where the velocity did not move
   const double slope = std::abs(dv) > 1e-12 ? (g_->g(v) - g_->g(v_)) / dv : g_->dg(v);

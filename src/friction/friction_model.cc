@@ -12,6 +12,7 @@ StaticFriction::StaticFriction(std::unique_ptr<StaticFrictionLaw> law, ZeroSpeed
     : law_(std::move(law)), mode_(mode), rest_band_(rest_band) {}
 
 double StaticFriction::force(const FrictionInput& in) {
+  holding_ = false;
   if (mode_ == ZeroSpeedMode::naive) {
     return in.v == 0.0 ? law_->at_zero(in.t) : law_->kinetic(in.v, in.t);
   }
@@ -28,7 +29,10 @@ double StaticFriction::force(const FrictionInput& in) {
     // no zero crossing within the tick: plain sliding
     if (std::signbit(v_next) == std::signbit(in.v) && v_next != 0.0) return f_kinetic;
   }
-  if (std::abs(f_stick) <= breakaway) return f_stick;
+  if (std::abs(f_stick) <= breakaway) {
+    holding_ = true;
+    return f_stick;
+  }
   // break-away: slide off in the direction the net force pushes
   const double direction = f_stick > 0 ? 1.0 : -1.0;
   return law_->kinetic(direction * std::numeric_limits<double>::min(), in.t);

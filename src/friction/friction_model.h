@@ -36,6 +36,10 @@ class FrictionModel {
   virtual double force(const FrictionInput& input) = 0;
   // back to the state at t = 0 (parameters unchanged)
   virtual void reset() {}
+  // the last force() held the body at rest: it returned exactly the force that stops it,
+  // so the rig ends the tick with v = 0 exactly and the position unchanged (rounding in
+  // the integrator would otherwise leave |v| ~ 1e-19, which sgn(v) reads as motion)
+  virtual bool holds_at_rest() const { return false; }
   // displacement over which a dynamic model's force builds up from rest at time t (s), m;
   // 0 for models without a pre-sliding regime
   virtual double presliding_length(double t) const {
@@ -83,12 +87,14 @@ class StaticFriction final : public FrictionModel {
   StaticFriction(std::unique_ptr<StaticFrictionLaw> law, ZeroSpeedMode mode,
                  double rest_band = kDefaultRestBand);
   double force(const FrictionInput& input) override;
+  bool holds_at_rest() const override { return holding_; }
   const StaticFrictionLaw& law() const { return *law_; }
   ZeroSpeedMode mode() const { return mode_; }
 
  private:
   std::unique_ptr<StaticFrictionLaw> law_;
   ZeroSpeedMode mode_;
+  bool holding_ = false;
   double rest_band_;
 };
 

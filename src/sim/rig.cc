@@ -82,8 +82,17 @@ void Rig::apply_forces() {
 
 void Rig::step(double applied_force) {
   pending_applied_ = applied_force;
+  btRigidBody& body = *bullet_->body;
+  const btTransform before = body.getWorldTransform();
   const int ticks = bullet_->world.stepSimulation(parameters_.dt, 1, parameters_.dt);
   if (ticks != 1) throw std::logic_error("rig: Bullet did not take exactly one tick");
+  if (friction_->holds_at_rest()) {
+    // the stick force stops the body within the tick: it ends exactly at rest, where it
+    // started (semi-implicit Euler with v' = 0 moves it by dt * 0)
+    body.setLinearVelocity(btVector3(0, 0, 0));
+    body.setWorldTransform(before);
+    body.getMotionState()->setWorldTransform(before);
+  }
   ++ticks_;
 }
 

@@ -5,7 +5,9 @@
 // Bullet's own friction, damping, gravity and sleeping are off; the friction hook
 // alone applies friction, once per tick, from Bullet's pre-tick callback, where it sees
 // the velocity at the start of the tick and the applied force. One Bullet tick per
-// step() (semi-implicit Euler: v, then x). This is the only file that includes Bullet.
+// step() (semi-implicit Euler: v, then x); a tick in which friction holds the body at rest
+// ends with v = 0.0 exactly and x unchanged to the bit. This is the only file that
+// includes Bullet.
 #pragma once
 
 #include <memory>
