@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "cli/command_line.h"
-#include "cli/run_command.h"
-#include "control/analysis.h"
-#include "control/feedback_loop.h"
+#include "cli/exit_codes.h"
+#include "control/frequency_response.h"
+#include "control/stability_verdict.h"
 #include "report/atomic_file.h"
 #include "report/plot.h"
 #include "report/process.h"
@@ -69,24 +69,10 @@ struct LoopReport {
   LoopAnalysis analysis;
   // classical baselines: the loop whose gain margin is the factor on this loop's gains
   std::optional<LoopModel> gain_loop;
-  std::string gain_names;  // e.g. "Pv" or "Pv,Iv"
+  std::vector<std::string> gain_names;  // e.g. {"Pv"} or {"Pv", "Iv"}, one per gain
   std::vector<double> gains;
-  // filled by critical_gain()
-  std::optional<double> critical_factor;
-  bool below_stable = false, above_stable = false;
+  std::optional<control::CriticalGain> critical;  // of gain_loop
 };
-
-void critical_gain(LoopReport& r) {
-  if (!r.gain_loop) return;
-  const control::Margins m = control::margins(r.gain_loop->loop());
-  const control::Verdict nominal = control::stability(*r.gain_loop, false);
-  // stable: the first crossing above the gain; unstable: the gain must drop to the one below
-  const double k = nominal.stable ? m.gain_margin : m.lower_gain_margin;
-  if (!std::isfinite(k) || k <= 0) return;
-  r.critical_factor = k;
-  r.below_stable = control::stability(r.gain_loop->with_gain(0.99 * k), false).stable;
-  r.above_stable = control::stability(r.gain_loop->with_gain(1.01 * k), false).stable;
-}
 
 std::string number(double x, int precision = 6) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
@@ -144,24 +130,16 @@ void print_text(std::ostream& out, const LoopReport& r) {
       << (v.nyquist_agrees ? " (agrees)" : " (DISAGREES with the root count)") << "\n";
   if (r.gain_loop) {
     out << "  critical gain    ";
-    if (!r.critical_factor) {
+    if (!r.critical) {
       out << "none: the loop stays stable for every larger gain\n";
     } else {
-      const double k = *r.critical_factor;
-      std::string names = r.gain_names;
-      std::vector<std::string> parts;
-      for (size_t start = 0; start <= names.size();) {
-        const size_t comma = names.find(',', start);
-        parts.push_back(names.substr(start, comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
+      const double k = r.critical->factor;
       for (size_t i = 0; i < r.gains.size(); ++i)
-        out << (i ? ", " : "") << parts[i] << " = " << number(r.gains[i] * k, 7);
+        out << (i ? ", " : "") << r.gain_names[i] << " = " << number(r.gains[i] * k, 7);
       out << " (x" << number(k, 7) << ", other loop fixed"
           << (r.gain_loop->name == "actuator" ? ", from L_u = C_v P (1 + C_p/s)" : "")
-          << "): x0.99 " << (r.below_stable ? "stable" : "unstable") << ", x1.01 "
-          << (r.above_stable ? "stable" : "unstable") << "\n";
+          << "): x0.99 " << (r.critical->below_stable ? "stable" : "unstable") << ", x1.01 "
+          << (r.critical->above_stable ? "stable" : "unstable") << "\n";
     }
   }
   out << "  verdict          " << (v.stable ? "stable" : "unstable") << "\n";
@@ -194,16 +172,14 @@ nlohmann::json to_json(const LoopReport& r) {
                       {"nyquist_agrees", v.nyquist_agrees},
                       {"stable", v.stable},
                       {"characteristic", a.model.characteristic().to_string(12)}};
-  if (r.critical_factor) {
+  if (r.critical) {
     nlohmann::json gains = nlohmann::json::object();
-    std::istringstream names(r.gain_names);
-    std::string name;
-    for (size_t i = 0; i < r.gains.size() && std::getline(names, name, ','); ++i)
-      gains[name] = r.gains[i] * *r.critical_factor;
-    j["critical"] = {{"factor", *r.critical_factor},
+    for (size_t i = 0; i < r.gains.size() && i < r.gain_names.size(); ++i)
+      gains[r.gain_names[i]] = r.gains[i] * r.critical->factor;
+    j["critical"] = {{"factor", r.critical->factor},
                      {"gains", gains},
-                     {"stable_at_0.99", r.below_stable},
-                     {"stable_at_1.01", r.above_stable}};
+                     {"stable_at_0.99", r.critical->below_stable},
+                     {"stable_at_1.01", r.critical->above_stable}};
   }
   return j;
 }
@@ -212,32 +188,30 @@ std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
   const scenario::ScenarioLoops loops = scenario::loop_models(s);
   std::vector<LoopReport> reports;
   if (s.controller_type == "smith") {
-    reports.push_back({control::analyze(loops.velocity), {}, "", {}, {}, false, false});
-    if (loops.position)
-      reports.push_back({control::analyze(*loops.position), {}, "", {}, {}, false, false});
+    reports.push_back({control::analyze(loops.velocity), {}, {}, {}, {}});
+    if (loops.position) reports.push_back({control::analyze(*loops.position), {}, {}, {}, {}});
     return reports;
   }
   const bool integral = s.controller_type == "pi-pi";
   const auto gains = [&](const scenario::LoopSpec& loop) {
     return integral ? std::vector<double>{loop.P, loop.I} : std::vector<double>{loop.P};
   };
+  const auto names = [&](const std::string& p, const std::string& i) {
+    return integral ? std::vector<std::string>{p, i} : std::vector<std::string>{p};
+  };
   // the velocity loop's critical gain is taken with the position loop closed around it
   reports.push_back({control::analyze(loops.velocity),
                      loops.actuator ? *loops.actuator : loops.velocity,
-                     integral ? "Pv,Iv" : "Pv",
+                     names("Pv", "Iv"),
                      gains(s.velocity_loop),
-                     {},
-                     false,
-                     false});
+                     {}});
   if (loops.position)
     reports.push_back({control::analyze(*loops.position),
                        *loops.position,
-                       integral ? "Pp,Ip" : "Pp",
+                       names("Pp", "Ip"),
                        gains(s.position_loop),
-                       {},
-                       false,
-                       false});
-  for (LoopReport& r : reports) critical_gain(r);
+                       {}});
+  for (LoopReport& r : reports) r.critical = control::critical_gain(*r.gain_loop);
   return reports;
 }
 
@@ -285,7 +259,8 @@ int analyze_main(const std::vector<std::string>& args) {
                  "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
                  "from the linear model with its exact delays (no friction, no observer).\n"
                  "Writes OUT/nyquist_<loop>.csv, OUT/analysis.json and OUT/nyquist.png.\n\n"
-              << command_options() << "\nexit codes: 0 ok, 1 analysis failed, 2 bad input\n";
+              << command_options() << "\nexit codes: " << kExitOk << " ok, " << kExitFailure
+              << " analysis failed, " << kExitBadInput << " bad input\n";
     return kExitOk;
   }
 

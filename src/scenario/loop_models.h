@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "control/analysis.h"
+#include "control/loop_model.h"
 #include "scenario/scenario.h"
 
 namespace sliderlab::scenario {

@@ -1,0 +1,107 @@
+#include "control/frequency_response.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <stdexcept>
+
+namespace sliderlab::control {
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
+
+std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_min,
+                                        double omega_max, int points_per_decade) {
+  if (!(omega_min > 0) || !(omega_max > omega_min))
+    throw std::invalid_argument("nyquist_curve: need 0 < omega_min < omega_max");
+  const auto at = [&](double w) { return NyquistPoint{w, loop(cd(0.0, w))}; };
+  const int count = std::max(
+      2, static_cast<int>(std::ceil(std::log10(omega_max / omega_min) * points_per_decade)) + 1);
+  std::vector<NyquistPoint> base;
+  for (int i = 0; i < count; ++i)
+    base.push_back(at(omega_min * std::pow(omega_max / omega_min, i / (count - 1.0))));
+
+  std::vector<NyquistPoint> out{base.front()};
+  const std::function<void(const NyquistPoint&, const NyquistPoint&, int)> refine =
+      [&](const NyquistPoint& a, const NyquistPoint& b, int depth) {
+        const double small = std::min(std::abs(a.value), std::abs(b.value));
+        const bool far = std::abs(b.value - a.value) > 0.02 * (1.0 + small);
+        const bool turns = small > 1e-2 && std::abs(phase_step(a.value, b.value)) > 0.2;
+        if (depth < 24 && (far || turns)) {
+          const NyquistPoint m = at(std::sqrt(a.omega * b.omega));
+          refine(a, m, depth + 1);
+          refine(m, b, depth + 1);
+          return;
+        }
+        out.push_back(b);
+      };
+  for (size_t i = 1; i < base.size(); ++i) refine(base[i - 1], base[i], 0);
+  return out;
+}
+
+FrequencyRange frequency_range(const QuasiRational& loop) {
+  if (loop.den.is_zero() || loop.num.is_zero())
+    throw std::invalid_argument("frequency_range: zero numerator or denominator");
+  const QuasiPolynomial den = loop.den.normalized();
+  if (!den.is_retarded())
+    throw std::invalid_argument("frequency_range: the loop's denominator is not retarded");
+  const Polynomial& p0 = den.terms().front().p;
+  const int n = p0.degree();
+  int top_num = -1;
+  for (const auto& t : loop.num.terms()) top_num = std::max(top_num, significant_degree(t.p));
+  if (top_num >= n) throw std::invalid_argument("frequency_range: the loop is not strictly proper");
+  // |num(j w)| <= sum |c_k| w^k, |den(j w)| >= |lead| w^n / 2 beyond the tail radius
+  std::vector<double> bound(static_cast<size_t>(top_num) + 1, 0.0);
+  for (const auto& t : loop.num.terms())
+    for (int k = 0; k <= t.p.degree() && k <= top_num; ++k)
+      bound[static_cast<size_t>(k)] += std::abs(t.p.coefficient(k));
+  const double lead = std::abs(p0.coefficient(n));
+  const auto magnitude_bound = [&](double w) {
+    double total = 0;
+    for (int k = 0; k <= top_num; ++k) total += bound[static_cast<size_t>(k)] * std::pow(w, k - n);
+    return total / (0.5 * lead);
+  };
+  double w = std::max(1.0, dominance_radius(den, 0.0, 0.5));
+  while (magnitude_bound(w) > 1e-3 && w < 1e7) w *= 1.5;
+  return FrequencyRange{1e-4, w};
+}
+
+int clockwise_encirclements(const QuasiRational& loop, int origin_order,
+                            const FrequencyRange& range) {
+  const auto F = [&](double w) { return 1.0 + loop(cd(0.0, w)); };
+  const double start = range.omega_min;
+  const int count = static_cast<int>(std::ceil(std::log10(range.omega_max / start) * 100)) + 1;
+  const std::function<double(double, cd, double, cd, int)> change = [&](double a, cd fa, double b,
+                                                                        cd fb, int depth) {
+    const double d = phase_step(fa, fb);
+    if (std::abs(d) <= 0.3 || depth > 50) return d;
+    const double m = 0.5 * (a + b);
+    const cd fm = F(m);
+    return change(a, fa, m, fm, depth + 1) + change(m, fm, b, fb, depth + 1);
+  };
+  double total = 0;
+  double w_prev = start;
+  const cd f_start = F(start);
+  cd f_prev = f_start;
+  for (int i = 1; i < count; ++i) {
+    const double w = start * std::pow(range.omega_max / start, i / (count - 1.0));
+    const cd f = F(w);
+    total += change(w_prev, f_prev, w, f, 0);
+    w_prev = w;
+    f_prev = f;
+  }
+  total -= std::arg(f_prev);  // |L| < 1e-3 beyond: 1 + L goes to 1 without turning
+  // the indentation around s = 0 joins conj(F(j start)) to F(j start): -k pi up to the ends
+  const double phi = std::arg(f_start);
+  const double turns = std::round((-origin_order * kPi - 2 * phi) / (2 * kPi));
+  const double indent = 2 * phi + 2 * kPi * turns;
+  const double whole = 2 * total + indent;  // counterclockwise change of arg(1 + L)
+  return static_cast<int>(std::lround(-whole / (2 * kPi)));
+}
+
+}  // namespace sliderlab::control

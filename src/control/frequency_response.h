@@ -1,0 +1,47 @@
+// Frequency response of a delayed loop: the Nyquist curve L(j w), the band of frequencies
+// that holds all its crossovers, and its clockwise turns around -1.
+//
+//   L(j w) = num(j w)/den(j w),   w in rad/s
+//
+// The curve is sampled on a logarithmic grid and refined wherever it moves fast, so that
+// consecutive points are close in the plane and no turn around -1 is missed. Above the
+// band's top |L| < 1e-3 follows from a coefficient bound, so the curve's tail can neither
+// cross the unit circle nor turn around -1. The turns are counted with s = 0 indented
+// around on the right, for the Nyquist cross-check Z = P + N of stability_verdict.h.
+//
+// see also: margins.h (crossovers found on this curve), quasi_polynomial.h, zero_count.h,
+// loop_model.h, stability_verdict.h
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "control/quasi_polynomial.h"
+
+namespace sliderlab::control {
+
+struct NyquistPoint {
+  double omega = 0;  // rad/s
+  std::complex<double> value;
+};
+// L(j w) on a logarithmic grid from omega_min to omega_max (rad/s), refined wherever the
+// curve moves fast, so that consecutive points are close in the plane.
+std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_min,
+                                        double omega_max, int points_per_decade = 100);
+
+// Frequencies that hold every crossover of a strictly proper loop with a retarded den:
+// below omega_min the loop is dominated by its low-frequency asymptote, above omega_max
+// |L| < 1e-3 (so no gain crossover and no gain margin below 1000 lies beyond).
+struct FrequencyRange {
+  double omega_min = 1e-4;  // rad/s
+  double omega_max = 1e3;   // rad/s
+};
+// Throws std::invalid_argument for a zero, improper or neutral loop.
+FrequencyRange frequency_range(const QuasiRational& loop);
+
+// Clockwise encirclements of -1 by L(j w), w over the whole axis, indented right of s = 0
+// around a pole of L of order origin_order.
+int clockwise_encirclements(const QuasiRational& loop, int origin_order,
+                            const FrequencyRange& range);
+
+}  // namespace sliderlab::control
