@@ -16,13 +16,11 @@ LoopModel LoopModel::with_gain(double k) const {
 
 LoopModel smith_velocity_loop(const TransferFunction& c0v, const PlantModel& plant) {
   const QuasiPolynomial n(c0v.num);
-  LoopModel m;
-  m.name = "velocity";
-  m.description = "L_v = C_v P, C_v = M^ C0v / (1 + C0v (1 - e^{-Td^ s})/s)";
   // the plant integrator times the controller's characteristic d + n (1 - e^{-Td^ s})/s
-  m.den = (QuasiPolynomial(c0v.den * kS) + n - n.delayed(plant.model_delay)).pruned();
-  m.num = QuasiPolynomial(c0v.num * (plant.model_mass / plant.mass), plant.delay);
-  return m;
+  return {.name = "velocity",
+          .num = QuasiPolynomial(c0v.num * (plant.model_mass / plant.mass), plant.delay),
+          .den = (QuasiPolynomial(c0v.den * kS) + n - n.delayed(plant.model_delay)).pruned(),
+          .description = "L_v = C_v P, C_v = M^ C0v / (1 + C0v (1 - e^{-Td^ s})/s)"};
 }
 
 LoopModel smith_position_loop(const TransferFunction& c0p, const TransferFunction& c0v,
@@ -35,44 +33,37 @@ LoopModel smith_position_loop(const TransferFunction& c0p, const TransferFunctio
   const QuasiPolynomial controller = QuasiPolynomial(c0p.den * td * kS) +
                                      QuasiPolynomial(c0p.num * td) -
                                      QuasiPolynomial(c0p.num * tn, plant.model_delay);
-  LoopModel m;
-  m.name = "position";
-  m.description = "L_p = C_p T_v / s, C_p = C0p / (1 + C0p (1 - T0v e^{-Td^ s})/s)";
-  m.den = (controller * inner).pruned();
-  m.num = QuasiPolynomial(c0p.num * td * c0v.num * (plant.model_mass / plant.mass), plant.delay);
-  m.hidden_modes = td;
-  return m;
+  return {
+      .name = "position",
+      .num = QuasiPolynomial(c0p.num * td * c0v.num * (plant.model_mass / plant.mass), plant.delay),
+      .den = (controller * inner).pruned(),
+      .hidden_modes = td,
+      .description = "L_p = C_p T_v / s, C_p = C0p / (1 + C0p (1 - T0v e^{-Td^ s})/s)"};
 }
 
 LoopModel classical_velocity_loop(const TransferFunction& cv, double scale,
                                   const PlantModel& plant) {
-  LoopModel m;
-  m.name = "velocity";
-  m.description = "L_v = C_v P, C_v = scale C(s)";
-  m.den = QuasiPolynomial(cv.den * kS * plant.mass);
-  m.num = QuasiPolynomial(cv.num * scale, plant.delay);
-  return m;
+  return {.name = "velocity",
+          .num = QuasiPolynomial(cv.num * scale, plant.delay),
+          .den = QuasiPolynomial(cv.den * kS * plant.mass),
+          .description = "L_v = C_v P, C_v = scale C(s)"};
 }
 
 LoopModel classical_position_loop(const TransferFunction& cp, const TransferFunction& cv,
                                   double scale, const PlantModel& plant) {
   const QuasiPolynomial inner = classical_velocity_loop(cv, scale, plant).characteristic();
-  LoopModel m;
-  m.name = "position";
-  m.description = "L_p = C_p T_v / s";
-  m.den = QuasiPolynomial(cp.den * kS) * inner;
-  m.num = QuasiPolynomial(cp.num * cv.num * scale, plant.delay);
-  return m;
+  return {.name = "position",
+          .num = QuasiPolynomial(cp.num * cv.num * scale, plant.delay),
+          .den = QuasiPolynomial(cp.den * kS) * inner,
+          .description = "L_p = C_p T_v / s"};
 }
 
 LoopModel classical_actuator_loop(const TransferFunction& cp, const TransferFunction& cv,
                                   double scale, const PlantModel& plant) {
-  LoopModel m;
-  m.name = "actuator";
-  m.description = "L_u = C_v P (1 + C_p/s)";
-  m.den = QuasiPolynomial(cv.den * kS * plant.mass * cp.den * kS);
-  m.num = QuasiPolynomial(cv.num * scale * (cp.den * kS + cp.num), plant.delay);
-  return m;
+  return {.name = "actuator",
+          .num = QuasiPolynomial(cv.num * scale * (cp.den * kS + cp.num), plant.delay),
+          .den = QuasiPolynomial(cv.den * kS * plant.mass * cp.den * kS),
+          .description = "L_u = C_v P (1 + C_p/s)"};
 }
 
 }  // namespace sliderlab::control
