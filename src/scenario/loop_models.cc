@@ -10,12 +10,11 @@ control::TransferFunction baseline_controller(const Scenario& s, const LoopSpec&
 }
 
 double baseline_force_scale(const Scenario& s) {
-  return s.velocity_loop.mass_normalised ? s.model_mass.value_or(s.mass) : 1.0;
+  return s.velocity_loop.mass_normalised ? s.controller_mass() : 1.0;
 }
 
 ScenarioLoops loop_models(const Scenario& s) {
-  const control::PlantModel plant{s.mass, s.delay, s.model_mass.value_or(s.mass),
-                                  s.model_delay.value_or(s.delay)};
+  const control::PlantModel plant{s.mass, s.delay, s.controller_mass(), s.controller_delay()};
   const bool position = s.position_mode();
   if (s.controller_type == ControllerType::smith) {
     const auto designed = design_loops(s);
