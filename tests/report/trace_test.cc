@@ -1,0 +1,117 @@
+// The trace CSV round trip: every double comes back with the same bits, and writing what
+// was read gives the same bytes.
+#include "report/trace.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace sliderlab::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+// doubles whose decimal forms are awkward: inexact, repeating, near the bottom of the
+// range, signed zero, the smallest subnormal, the largest finite
+const double kAwkward[] = {0.1,
+                           1.0 / 3.0,
+                           1e-300,
+                           -0.0,
+                           5e-324,
+                           std::numeric_limits<double>::max(),
+                           -2.2250738585072014e-308,
+                           123456789.01234567,
+                           0.30000000000000004};
+
+class TraceFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sliderlab_trace_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+ private:
+  fs::path dir_;
+};
+
+std::string bytes_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+double TraceRow::*const kFields[] = {&TraceRow::r_p,       &TraceRow::r_v, &TraceRow::v_ref,
+                                     &TraceRow::p,         &TraceRow::v,   &TraceRow::u,
+                                     &TraceRow::u_delayed, &TraceRow::F,   &TraceRow::F_hat,
+                                     &TraceRow::a_hat,     &TraceRow::d,   &TraceRow::F_comp};
+
+// one row per awkward value, that value in every column but t (rotated so each column
+// sees each value), t increasing through awkward steps
+Trace awkward_trace() {
+  Trace trace;
+  const size_t n = std::size(kAwkward);
+  for (size_t i = 0; i < n; ++i) {
+    TraceRow row;
+    row.t = static_cast<double>(i) / 3.0 + 1e-300;
+    for (size_t f = 0; f < std::size(kFields); ++f) row.*kFields[f] = kAwkward[(i + f) % n];
+    trace.rows.push_back(row);
+  }
+  return trace;
+}
+
+TEST_F(TraceFile, RoundTripKeepsEveryBit) {
+  const Trace written = awkward_trace();
+  write_trace_csv(written, path("trace.csv"));
+  const Trace read = read_trace_csv(path("trace.csv"));
+  ASSERT_EQ(read.rows.size(), written.rows.size());
+  for (size_t i = 0; i < written.rows.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].t),
+              std::bit_cast<std::uint64_t>(written.rows[i].t))
+        << "row " << i << " t";
+    for (size_t f = 0; f < std::size(kFields); ++f)
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].*kFields[f]),
+                std::bit_cast<std::uint64_t>(written.rows[i].*kFields[f]))
+          << "row " << i << " column " << kTraceColumns[f + 1] << ": wrote "
+          << written.rows[i].*kFields[f] << ", read " << read.rows[i].*kFields[f];
+  }
+}
+
+TEST_F(TraceFile, RewritingWhatWasReadGivesTheSameBytes) {
+  write_trace_csv(awkward_trace(), path("first.csv"));
+  write_trace_csv(read_trace_csv(path("first.csv")), path("second.csv"));
+  EXPECT_EQ(bytes_of(path("first.csv")), bytes_of(path("second.csv")));
+}
+
+TEST_F(TraceFile, WritesTheHeaderAndTheShortestDecimalForms) {
+  Trace trace;
+  TraceRow row;
+  row.t = 0.1;
+  row.r_p = 1.0 / 3.0;
+  row.p = -0.0;
+  row.v = 5e-324;
+  trace.rows.push_back(row);
+  write_trace_csv(trace, path("trace.csv"));
+  EXPECT_EQ(bytes_of(path("trace.csv")),
+            "t,r_p,r_v,v_ref,p,v,u,u_delayed,F,F_hat,a_hat,d,F_comp\n"
+            "0.1,0.3333333333333333,0,0,-0,5e-324,0,0,0,0,0,0,0\n");
+}
+
+TEST_F(TraceFile, ReadingRejectsTimesThatDoNotIncrease) {
+  std::ofstream(path("trace.csv")) << "t,p\n0,1\n0,2\n";
+  EXPECT_THROW(read_trace_csv(path("trace.csv")), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sliderlab::report
