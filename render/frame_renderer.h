@@ -1,29 +1,24 @@
-// Draws frames of a render into memory: for each lane, the rail and slider in 3D with the
-// reference ghost and force arrows, a HUD and strip charts of position and friction.
-// The GL side of render_lanes; tests and benchmarks use it to look at frames directly.
+// Draws frames of a render into memory: the scenes frame_scene builds, handed to GL
+// (OSMesa, llvmpipe) batch by batch, then read back as an RGB image.
+//
+//   t → SceneBuilder::build → FrameScene → [backdrops | per lane: lit mesh, outlines,
+//   overlay | chart lines | text and cursors] → Image (top row first)
+//
+// The mjr_ half of a MuJoCo-style split and the only code that calls GL: what a frame shows
+// is decided GL-free (frame_timeline, frame_scene), so only how it is drawn lives here. The
+// GL side of render_lanes; tests and benchmarks use it to look at frames directly.
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include "render/frame_scene.h"
+#include "render/frame_timeline.h"
 #include "render/image.h"
 #include "render/render.h"
 #include "render/scene_layout.h"
 
 namespace sliderlab::render {
-
-// The sim times of a render's frames: time(k) = start + k * step for k < frames.
-struct Timeline {
-  double start = 0;  // s
-  double end = 0;    // s, the last frame is at or just before it
-  double step = 0;   // sim seconds per frame (speed / fps)
-  int frames = 0;
-  double time(int frame) const { return start + frame * step; }
-};
-
-// Checks lanes (labelled, with rows, times finite and increasing) and options; throws
-// std::runtime_error with a one-line message naming the lane or option.
-Timeline make_timeline(const std::vector<Lane>& lanes, const RenderOptions& options);
 
 class FrameRenderer {
  public:
@@ -36,6 +31,7 @@ class FrameRenderer {
 
   const Timeline& timeline() const;
   const SceneLayout& layout() const;
+  const SceneBuilder& scene_builder() const;
   // Draws every lane at sim time t (s) into image (resized to the frame size).
   void render(double t, Image& image);
   void render_frame(int frame, Image& image) { render(timeline().time(frame), image); }

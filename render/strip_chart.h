@@ -1,0 +1,58 @@
+// The strip charts of a lane: a value range shared by every lane, and each signal decimated
+// to the plot's pixel columns.
+//
+//   column c covers t in [start + c·w, start + (c+1)·w), w = (end - start) / plot width;
+//   it draws a vertical line from the slice's first extreme to its second (min and max in
+//   the order they occur), so spikes narrower than a pixel survive and the line stays joined
+//
+// No GL: the polylines are built once per render, then uploaded and drawn up to the
+// frame's cursor column by frame_renderer.
+#pragma once
+
+#include <vector>
+
+#include "render/render.h"
+#include "render/scene_geometry.h"
+#include "render/scene_layout.h"
+
+namespace sliderlab::render {
+
+struct Range {
+  double lo = 0;
+  double hi = 0;
+};
+
+// The range of the fields over every lane's rows in [start, end] (s), widened about its
+// middle to at least minimum_span and padded by 8 % each side so lines clear the frame.
+// Shared over lanes so the charts compare at a glance.
+Range value_range(const std::vector<Lane>& lanes, double start, double end,
+                  std::initializer_list<double report::TraceRow::*> fields, double minimum_span);
+
+// Two vertices (x, y in image px) per plot column of the field over [start, end] (s);
+// values map linearly from range onto the plot's height (hi at the top), clamped to it.
+std::vector<float> chart_polyline(const report::Trace& trace, double report::TraceRow::*field,
+                                  double start, double end, const PixelRect& plot,
+                                  const Range& range);
+
+// The plot inside a chart panel: room on the left for the axis values and below for the
+// times and legend, both in a font of font_px.
+PixelRect plot_area(const PixelRect& panel, int font_px);
+
+// The columns drawn at sim time t (s) of a chart over [start, end]: 1 at start, the plot's
+// width at end, the cursor in the last of them.
+int chart_columns(const PixelRect& plot, double start, double end, double t);
+
+struct ChartSeries {
+  Color color{};
+  std::vector<float> xy;  // chart_polyline
+};
+
+struct StripChart {
+  PixelRect panel;
+  PixelRect plot;
+  Range range;
+  bool friction = false;            // F and F̂ in N; else p and r_p in m
+  std::vector<ChartSeries> series;  // drawn in order
+};
+
+}  // namespace sliderlab::render
