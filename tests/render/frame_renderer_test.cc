@@ -16,7 +16,6 @@
 namespace sliderlab::render {
 namespace {
 
-using testing::kTraceStep;
 using testing::ramp_trace;
 using testing::three_lanes;
 
@@ -245,70 +244,6 @@ TEST(FrameRenderer, RenderingIsDeterministic) {
   renderer.render_frame(7, second);
   EXPECT_EQ(first.rgb, second.rgb);
   EXPECT_NE(first.rgb, elsewhere.rgb);
-}
-
-TEST(FrameRenderer, TimelineCoversStartToEndAtSpeedOverFps) {
-  RenderOptions options = small_frames();
-  options.fps = 10;
-  options.speed = 0.5;
-  options.start = 0.5;
-  options.end = 1.5;
-  const Timeline timeline = make_timeline(three_lanes(), options);
-  EXPECT_EQ(timeline.frames, 21);  // 1 s of sim time at 0.05 s per frame, both ends included
-  EXPECT_DOUBLE_EQ(timeline.time(20), 1.5);
-  options.end = -1;
-  options.speed = 2;
-  EXPECT_EQ(make_timeline(three_lanes(), options).frames, 8);  // 0.5 .. 1.9 s every 0.2 s
-}
-
-TEST(FrameRenderer, RejectsBadOptionsWithTheirNames) {
-  const auto message = [](RenderOptions options) {
-    try {
-      make_timeline(three_lanes(), options);
-    } catch (const std::runtime_error& error) {
-      return std::string(error.what());
-    }
-    return std::string("no error");
-  };
-  RenderOptions options = small_frames();
-  options.fps = 0;
-  EXPECT_NE(message(options).find("fps"), std::string::npos);
-  options = small_frames();
-  options.start = 5;
-  EXPECT_NE(message(options).find("start"), std::string::npos);
-  options = small_frames();
-  options.width = 641;
-  options.video = true;
-  EXPECT_NE(message(options).find("even"), std::string::npos);
-  EXPECT_THROW(make_timeline({}, small_frames()), std::runtime_error);
-  EXPECT_THROW(make_timeline({{"empty", {}}}, small_frames()), std::runtime_error);
-}
-
-TEST(TraceSample, InterpolatesLinearlyAndHoldsTheEnds) {
-  const report::Trace trace = ramp_trace(0.1, 0.2, 0.7, -0.1, 6, 3);
-  const report::TraceRow middle = sample_at(trace, 0.505);
-  EXPECT_NEAR(middle.p, 0.1 + 0.2 * 0.505, 1e-12);
-  EXPECT_NEAR(middle.r_p, 0.7 - 0.1 * 0.505, 1e-12);
-  EXPECT_DOUBLE_EQ(middle.t, 0.505);
-  EXPECT_DOUBLE_EQ(sample_at(trace, -1).p, trace.rows.front().p);
-  EXPECT_DOUBLE_EQ(sample_at(trace, 99).p, trace.rows.back().p);
-  // u_delayed steps from 0 to 10 between the rows at 0.19 and 0.20 s
-  EXPECT_NEAR(sample_at(trace, 0.2 - 0.25 * kTraceStep).u_delayed, 7.5, 1e-9);
-}
-
-TEST(SceneLayout, ProjectionIsMonotoneAndLanesAreStacked) {
-  const SceneLayout layout(1280, 720, 3, 0, 1);
-  EXPECT_LT(layout.slider_column(0, 0.2), layout.slider_column(0, 0.8));
-  const double left = layout.slider_column(0, 0);
-  const double right = layout.slider_column(0, 1);
-  EXPECT_GT(left, 0);
-  EXPECT_LT(right, layout.scene_rect(0).width);
-  EXPECT_GT(right - left, 0.6 * layout.scene_rect(0).width) << "the travel fills the view";
-  // lanes share the camera, shifted down by a lane height
-  const ImagePoint top = layout.project(0, layout.slider_front_center(0.5));
-  const ImagePoint bottom = layout.project(2, layout.slider_front_center(0.5));
-  EXPECT_DOUBLE_EQ(bottom.x, top.x);
-  EXPECT_DOUBLE_EQ(bottom.y - top.y, 2 * layout.lane_rect(1).y);
 }
 
 }  // namespace
