@@ -1,9 +1,29 @@
 #include "render/scene_geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sliderlab::render {
+namespace {
+
+// A box's faces: each corner picks lo (0) or hi (1) per axis, counter-clockwise seen from
+// outside, so the winding agrees with the outward normal.
+struct BoxFace {
+  std::array<std::array<int, 3>, 4> corners;
+  Vec3 normal;
+};
+
+constexpr BoxFace kBoxFaces[] = {
+    {{{{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}}, {0, 0, 1}},
+    {{{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}}, {0, 0, -1}},
+    {{{{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}}}, {0, 1, 0}},
+    {{{{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}}, {0, -1, 0}},
+    {{{{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}}, {1, 0, 0}},
+    {{{{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}}, {-1, 0, 0}},
+};
+
+}  // namespace
 
 Rgba8 rgba8(const Color& c, double alpha) {
   const auto byte = [](double value) {
@@ -73,21 +93,14 @@ void Mesh3D::lit_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 }
 
 void Mesh3D::box(const Box& box) {
-  const Vec3& lo = box.lo;
-  const Vec3& hi = box.hi;
   const Rgba8 color = rgba8(box.color);
-  lit_quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z},
-           {0, 0, 1}, color);
-  lit_quad({lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z},
-           {0, 0, -1}, color);
-  lit_quad({lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z},
-           {0, 1, 0}, color);
-  lit_quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z},
-           {0, -1, 0}, color);
-  lit_quad({hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z},
-           {1, 0, 0}, color);
-  lit_quad({lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z},
-           {-1, 0, 0}, color);
+  const auto corner = [&](const std::array<int, 3>& pick) {
+    return Vec3{pick[0] ? box.hi.x : box.lo.x, pick[1] ? box.hi.y : box.lo.y,
+                pick[2] ? box.hi.z : box.lo.z};
+  };
+  for (const BoxFace& face : kBoxFaces)
+    lit_quad(corner(face.corners[0]), corner(face.corners[1]), corner(face.corners[2]),
+             corner(face.corners[3]), face.normal, color);
 }
 
 void Mesh3D::box_edges(const Box& box) {
@@ -126,14 +139,13 @@ void Mesh3D::arrow(const Arrow& arrow) {
     box({{std::min(x0, neck), y - half, z - half},
          {std::max(x0, neck), y + half, z + half},
          arrow.color});
-  const double front = z + half;
-  const double back = z - half;
-  const Vec3 low_front{neck, y - head_half_height, front};
-  const Vec3 high_front{neck, y + head_half_height, front};
-  const Vec3 tip_front{tip, y, front};
-  const Vec3 low_back{neck, y - head_half_height, back};
-  const Vec3 high_back{neck, y + head_half_height, back};
-  const Vec3 tip_back{tip, y, back};
+  // the head's wedge: the same triangle on its front and back face
+  const auto wedge = [&](double face_z) {
+    return std::array<Vec3, 3>{Vec3{neck, y - head_half_height, face_z},
+                               Vec3{neck, y + head_half_height, face_z}, Vec3{tip, y, face_z}};
+  };
+  const auto [low_front, high_front, tip_front] = wedge(z + half);
+  const auto [low_back, high_back, tip_back] = wedge(z - half);
   lit_triangle(low_front, tip_front, high_front, {0, 0, 1}, color);
   lit_triangle(low_back, high_back, tip_back, {0, 0, -1}, color);
   const double slant = std::hypot(head_length, head_half_height);

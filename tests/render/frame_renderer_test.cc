@@ -1,6 +1,7 @@
 // Frames are right, not just non-empty: the slider and the reference pointer stand where
-// the camera projection puts them, the HUD carries text, lanes differ exactly where their
-// traces differ, and rendering is deterministic. Frames are rendered in memory, headless.
+// the camera projection puts them, arrows where the scene builds them, the HUD carries
+// text, lanes differ exactly where their traces differ, and rendering is deterministic.
+// Frames are rendered in memory, headless.
 #include "render/frame_renderer.h"
 
 #include <gtest/gtest.h>
@@ -164,6 +165,25 @@ TEST_F(FrameRendererTest, ReferencePointerStandsAtTheReference) {
       const PixelRun run = run_around(image, column, row, 4);
       EXPECT_NEAR(run.middle(), centre.x, kPixelTolerance) << "t=" << t << " lane " << lane;
     }
+  }
+}
+
+TEST_F(FrameRendererTest, ArrowsAreDrawnWhereTheSceneBuildsThem) {
+  // the renderer draws the scene data it is given: the middle of each command arrow's
+  // shaft front face is green (the largest force of the render, so its longest arrow)
+  const SceneLayout& layout = renderer_->layout();
+  Image image;
+  renderer_->render(1.0, image);
+  const FrameScene scene = renderer_->scene_builder().build(1.0);
+  for (int lane = 0; lane < 3; ++lane) {
+    const Arrow& arrow = scene.lanes[static_cast<size_t>(lane)].command;
+    ASSERT_GT(arrow.length, 5 * arrow.thickness);
+    const Vec3 shaft_middle{arrow.x0 + 0.4 * arrow.length, arrow.y,
+                            arrow.z + 0.5 * arrow.thickness};
+    const ImagePoint centre = layout.project(lane, shaft_middle);
+    const Rgb shaft = at(image, static_cast<int>(centre.x), static_cast<int>(centre.y));
+    EXPECT_GT(shaft.g, shaft.r + 30) << "lane " << lane;
+    EXPECT_GT(shaft.g, shaft.b + 30) << "lane " << lane;
   }
 }
 
