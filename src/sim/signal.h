@@ -6,7 +6,8 @@
 //   triangle  offset + zero-mean triangle of amplitude A and period P, starting at 0
 //             rising with slope 4A/P
 //   sine      offset + amplitude sin(frequency (t - start) + phase)
-//   square    offset + amplitude sgn(sin(2 pi (t - start)/period))
+//   square    offset + amplitude over the first half of each period, offset - amplitude
+//             over the second (a switching instant takes the level that follows)
 #pragma once
 
 #include <array>

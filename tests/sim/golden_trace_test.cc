@@ -98,8 +98,7 @@ std::string trace_hash(const GoldenCase& c) {
   scenario::LoadOptions options;
   options.command_line = c.command_line;
   const scenario::Scenario s = scenario::load(kSourceDir / c.scenario, options);
-  sim::Simulation simulation(scenario::build_simulation(s));
-  const sim::RunResult result = simulation.run();
+  const sim::RunResult result = sim::Simulation(scenario::build_simulation(s)).run();
   const fs::path file =
       fs::temp_directory_path() /
       ("sliderlab_golden_" + std::to_string(::getpid()) + "_" + c.name() + ".csv");

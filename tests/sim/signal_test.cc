@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "util/field_error.h"
+
 namespace sliderlab::sim {
 namespace {
 
@@ -17,7 +19,7 @@ constexpr double kRounding = 1e-12;
 // a spec of the given shape with every parameter away from its default
 SignalSpec spec_of(const std::string& shape) {
   SignalSpec spec;
-  spec.shape = shape;
+  spec.shape = util::parse_enum<SignalShape>(shape).value();
   spec.amplitude = 1.5;
   spec.offset = 0.25;
   spec.start = 2.0;
@@ -116,21 +118,26 @@ TEST(Signal, SquareTakesItsNewLevelAtEachSwitchingInstant) {
   EXPECT_EQ(square(2.0 + 4.0), 0.25 + 1.5);
 }
 
-TEST(Signal, RejectsAnUnknownShapeListingTheShapes) {
-  try {
-    Signal{spec_of("sawtooth")};
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sawtooth"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("triangle"), std::string::npos) << e.what();
+TEST(Signal, TheShapeCodecKnowsEveryShapeAndNothingElse) {
+  for (const char* shape : {"zero", "step", "ramp", "triangle", "sine", "square"}) {
+    const auto parsed = util::parse_enum<SignalShape>(shape);
+    ASSERT_TRUE(parsed) << shape;
+    EXPECT_EQ(util::enum_name(*parsed), shape);
   }
+  EXPECT_FALSE(util::parse_enum<SignalShape>("sawtooth"));
+  EXPECT_EQ(util::enum_choices<SignalShape>(), "zero | step | ramp | triangle | sine | square");
 }
 
 TEST(Signal, PeriodicShapesNeedAPositivePeriod) {
   for (const char* shape : {"triangle", "square"}) {
     SignalSpec spec = spec_of(shape);
     spec.period = 0.0;
-    EXPECT_THROW(Signal{spec}, std::invalid_argument) << shape;
+    try {
+      Signal{spec};
+      FAIL() << shape << ": no exception";
+    } catch (const util::FieldError& e) {
+      EXPECT_EQ(e.field(), "period") << shape;
+    }
   }
 }
 
