@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <unsupported/Eigen/MatrixFunctions>
+
+#include "control/taylor_series.h"
+#include "util/field_error.h"
 
 namespace sliderlab::control {
 
@@ -20,28 +21,12 @@ using Complex = std::complex<double>;
 constexpr double kMinReciprocalCondition = 1e-12;
 // a solved design whose residuals exceed this (relative) is rejected rather than returned
 constexpr double kMaxResidual = 1e-8;
-// Taylor coefficient treated as zero when counting the order of a zero at s = 0
-constexpr double kZeroCoefficient = 1e-9;
 
-void require_finite(double x, const std::string& name) {
-  if (!std::isfinite(x)) throw std::invalid_argument(name + " must be finite");
-}
+using util::FieldError;
 
-std::vector<double> delay_series(double delay, int terms) {
-  std::vector<double> c(static_cast<size_t>(terms));
-  double term = 1.0;
-  for (int k = 0; k < terms; ++k) {
-    c[static_cast<size_t>(k)] = term;
-    term *= -delay / static_cast<double>(k + 1);
-  }
-  return c;
-}
-
-std::vector<double> series_product(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> c(std::min(a.size(), b.size()), 0.0);
-  for (size_t k = 0; k < c.size(); ++k)
-    for (size_t j = 0; j <= k; ++j) c[k] += a[j] * b[k - j];
-  return c;
+// field: the parameter's short name, which is also how the message names it
+void require_finite(double x, const std::string& field) {
+  if (!std::isfinite(x)) throw FieldError(field, field + " must be finite");
 }
 
 double factorial(int k) {
@@ -100,23 +85,39 @@ std::vector<InterpolationResidual> evaluate_residuals(const DesignObjective& obj
   return out;
 }
 
+// alpha4 is the first free coefficient of Q's denominator (the thesis' numbering)
+std::string free_pole_name(size_t index) {
+  return "alpha" + std::to_string(index + 4);
+}
+
+// Which coefficient of denQ = s^n + alpha[0] s^{n-1} + ... + alpha[n-1] to blame for its
+// instability: the first that is not positive (for n <= 2 positive coefficients are
+// also sufficient), else the last one.
+size_t unstable_free_pole(const std::vector<double>& alpha) {
+  for (size_t i = 0; i < alpha.size(); ++i)
+    if (!(alpha[i] > 0)) return i;
+  return alpha.empty() ? 0 : alpha.size() - 1;
+}
+
 void validate_spec(const LoopDesignSpec& spec) {
   require_finite(spec.K, "K");
   require_finite(spec.delay, "delay");
-  if (spec.K <= 0) throw std::invalid_argument("K must be > 0");
-  if (spec.delay < 0) throw std::invalid_argument("delay must be >= 0");
+  if (spec.K <= 0) throw FieldError("K", "K must be > 0");
+  if (spec.delay < 0) throw FieldError("delay", "delay must be >= 0");
   for (size_t i = 0; i < spec.q_denominator.size(); ++i)
-    require_finite(spec.q_denominator[i], "alpha" + std::to_string(i + 4));
+    require_finite(spec.q_denominator[i], free_pole_name(i));
   if (spec.objective.reject_sine_frequency) {
     const double wd = *spec.objective.reject_sine_frequency;
     require_finite(wd, "wd");
-    if (wd <= 0) throw std::invalid_argument("wd must be > 0");
+    if (wd <= 0) throw FieldError("wd", "wd must be > 0");
   }
 }
 
 void validate_inner(const TransferFunction& inner) {
-  for (double c : inner.num.ascending()) require_finite(c, "inner loop coefficient");
-  for (double c : inner.den.ascending()) require_finite(c, "inner loop coefficient");
+  // T0v is designed, not given: its errors blame no field
+  for (const Polynomial* p : {&inner.num, &inner.den})
+    for (double c : p->ascending())
+      if (!std::isfinite(c)) throw std::invalid_argument("inner loop coefficient must be finite");
   if (inner.den.is_zero() || !inner.is_proper())
     throw std::invalid_argument("inner loop must be a proper transfer function");
   if (!inner.den.is_hurwitz()) throw std::invalid_argument("inner loop must be stable");
@@ -135,14 +136,17 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
     std::ostringstream msg;
     msg << "objective '" << spec.objective.to_string() << "' needs " << free_poles
         << " free pole parameter(s) of Q (alpha4, alpha5, ...), got " << spec.q_denominator.size();
-    throw std::invalid_argument(msg.str());
+    // blame the first missing or the first superfluous parameter
+    const size_t blamed = std::min(spec.q_denominator.size(), free_poles);
+    throw FieldError(free_pole_name(blamed), msg.str());
   }
 
   std::vector<double> den_desc{1.0};
   den_desc.insert(den_desc.end(), spec.q_denominator.begin(), spec.q_denominator.end());
   const Polynomial denQ = Polynomial::from_descending(den_desc);
   if (!denQ.is_hurwitz())
-    throw std::invalid_argument("denominator of Q " + denQ.to_string() + " is not Hurwitz");
+    throw FieldError(free_pole_name(unstable_free_pole(spec.q_denominator)),
+                     "denominator of Q " + denQ.to_string() + " is not Hurwitz");
 
   const double K = spec.K;
   const Polynomial s_plus_k{K, 1.0};
@@ -213,8 +217,8 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
   for (int r = 0; r < n; ++r) {
     const double m = M.row(r).cwiseAbs().maxCoeff();
     if (!(m > 0) || !std::isfinite(m))
-      throw std::invalid_argument("condition '" + conditions[static_cast<size_t>(r)].text +
-                                  "' does not depend on Q: ill-posed objective");
+      throw FieldError("objective", "condition '" + conditions[static_cast<size_t>(r)].text +
+                                        "' does not depend on Q: ill-posed objective");
     row_scale(r) = 1.0 / m;
   }
   Eigen::MatrixXd S = row_scale.asDiagonal() * M;
@@ -226,9 +230,9 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S);
   const Eigen::VectorXd sv = svd.singularValues();
   if (!(sv(n - 1) > kMinReciprocalCondition * sv(0)))
-    throw std::invalid_argument("objective '" + spec.objective.to_string() +
-                                "' gives dependent or conflicting conditions for this K and "
-                                "delay (singular interpolation system)");
+    throw FieldError("objective", "objective '" + spec.objective.to_string() +
+                                      "' gives dependent or conflicting conditions for this K and "
+                                      "delay (singular interpolation system)");
   const Eigen::VectorXd y = S.fullPivLu().solve(row_scale.asDiagonal() * rhs);
   const Eigen::VectorXd x = col_scale.asDiagonal() * y;
 
@@ -242,71 +246,10 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
   design.residuals = evaluate_residuals(spec.objective, inner * design.T0, spec.delay);
   for (const auto& r : design.residuals)
     if (!(std::abs(r.residual) <= kMaxResidual * std::max(1.0, x.cwiseAbs().maxCoeff())))
-      throw std::invalid_argument("design for objective '" + spec.objective.to_string() +
-                                  "' is numerically ill-posed (residual of '" + r.condition +
-                                  "' is " + std::to_string(r.residual) + ")");
+      throw FieldError("objective", "design for objective '" + spec.objective.to_string() +
+                                        "' is numerically ill-posed (residual of '" + r.condition +
+                                        "' is " + std::to_string(r.residual) + ")");
   return design;
-}
-
-// Continuous state space (A, B, C) with no feedthrough, for impulse responses.
-struct StateSpace {
-  Eigen::MatrixXd A;
-  Eigen::VectorXd B;
-  Eigen::RowVectorXd C;
-  double D = 0;
-};
-
-// controllable canonical form of a proper rational function
-StateSpace realise(const TransferFunction& g) {
-  const TransferFunction tf = g.normalized();
-  const int n = tf.den.degree();
-  StateSpace ss;
-  ss.D = tf.num.coefficient(n);
-  ss.A = Eigen::MatrixXd::Zero(n, n);
-  ss.B = Eigen::VectorXd::Zero(n);
-  ss.C = Eigen::RowVectorXd::Zero(n);
-  if (n == 0) return ss;
-  for (int i = 0; i + 1 < n; ++i) ss.A(i, i + 1) = 1.0;
-  for (int i = 0; i < n; ++i) {
-    ss.A(n - 1, i) = -tf.den.coefficient(i);
-    // strictly proper part: num - D den
-    ss.C(i) = tf.num.coefficient(i) - ss.D * tf.den.coefficient(i);
-  }
-  ss.B(n - 1) = 1.0;
-  return ss;
-}
-
-// series connection: first, then second
-StateSpace series(const StateSpace& first, const StateSpace& second) {
-  const auto n1 = first.A.rows();
-  const auto n2 = second.A.rows();
-  StateSpace ss;
-  ss.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
-  ss.A.topLeftCorner(n1, n1) = first.A;
-  ss.A.bottomRightCorner(n2, n2) = second.A;
-  ss.A.bottomLeftCorner(n2, n1) = second.B * first.C;
-  ss.B.resize(n1 + n2);
-  ss.B << first.B, second.B * first.D;
-  ss.C.resize(n1 + n2);
-  ss.C << second.D * first.C, second.C;
-  ss.D = second.D * first.D;
-  return ss;
-}
-
-// impulse response of (product of blocks)/s^3 at t = k dt, k = 0..steps
-std::vector<double> impulse_over_s3(const std::vector<TransferFunction>& blocks, double dt,
-                                    int steps) {
-  const TransferFunction integrators{Polynomial{1.0}, Polynomial::monomial(3)};
-  StateSpace ss = realise(integrators);
-  for (const auto& b : blocks) ss = series(ss, realise(b));
-  const Eigen::MatrixXd phi = (ss.A * dt).exp();
-  std::vector<double> h(static_cast<size_t>(steps) + 1);
-  Eigen::VectorXd x = ss.B;
-  for (int k = 0; k <= steps; ++k) {
-    h[static_cast<size_t>(k)] = ss.C * x;
-    x = phi * x;
-  }
-  return h;
 }
 
 }  // namespace
@@ -314,7 +257,7 @@ std::vector<double> impulse_over_s3(const std::vector<TransferFunction>& blocks,
 DesignObjective DesignObjective::parse(const std::string& text, std::optional<double> wd) {
   DesignObjective objective;
   bool sine = false;
-  if (text.empty()) throw std::invalid_argument("empty objective");
+  if (text.empty()) throw FieldError("objective", "empty objective");
   std::string::size_type start = 0;
   while (true) {
     const auto end = text.find('+', start);
@@ -334,17 +277,17 @@ DesignObjective DesignObjective::parse(const std::string& text, std::optional<do
     } else if (term == "sine_disturbance") {
       sine = true;
     } else {
-      throw std::invalid_argument("unknown objective term '" + term +
-                                  "' (expected step, ramp, constant_disturbance, "
-                                  "ramp_disturbance or sine_disturbance)");
+      throw FieldError("objective", "unknown objective term '" + term +
+                                        "' (expected step, ramp, constant_disturbance, "
+                                        "ramp_disturbance or sine_disturbance)");
     }
     if (end == std::string::npos) break;
     start = end + 1;
   }
   if (sine) {
-    if (!wd) throw std::invalid_argument("objective term 'sine_disturbance' needs wd");
+    if (!wd) throw FieldError("wd", "objective term 'sine_disturbance' needs wd");
     if (!std::isfinite(*wd) || *wd <= 0)
-      throw std::invalid_argument("objective term 'sine_disturbance' needs wd > 0");
+      throw FieldError("wd", "objective term 'sine_disturbance' needs wd > 0");
     objective.reject_sine_frequency = *wd;
   }
   return objective;
@@ -373,89 +316,6 @@ LoopDesign design_loop(const LoopDesignSpec& spec) {
 LoopDesign design_position_loop_true_plant(const LoopDesignSpec& spec,
                                            const TransferFunction& T0v) {
   return solve_design(spec, T0v);
-}
-
-StepDisturbanceResponse step_disturbance_response(const LoopDesign& velocity,
-                                                  const LoopDesign& position, double mass,
-                                                  double horizon, double dt) {
-  require_finite(mass, "mass");
-  require_finite(horizon, "horizon");
-  require_finite(dt, "dt");
-  if (mass <= 0 || horizon <= 0 || dt <= 0)
-    throw std::invalid_argument("mass, horizon and dt must be > 0");
-  if (std::abs(velocity.delay - position.delay) > 1e-12)
-    throw std::invalid_argument("velocity and position designs must share one delay");
-  const double delay = velocity.delay;
-  const TransferFunction& tv = velocity.T0;
-  const TransferFunction& tp = position.T0;
-
-  // Td a whole number of steps, so the delayed terms sample the same grid
-  const int m = delay > 0 ? std::max(1, static_cast<int>(std::lround(delay / dt))) : 0;
-  const double step = delay > 0 ? delay / m : dt;
-  const int steps = static_cast<int>(std::ceil(horizon / step));
-
-  // (1/M) [1/s^3 - (T0v + T0p T0v) e^{-Td s}/s^3 + T0p T0v^2 e^{-2 Td s}/s^3]: the t^2
-  // growth of the terms cancels because each numerator factor is 1 at s = 0
-  const std::vector<double> ha = impulse_over_s3({tv}, step, steps);
-  const std::vector<double> hb = impulse_over_s3({tv, tp}, step, steps);
-  const std::vector<double> hc = impulse_over_s3({tv, tv, tp}, step, steps);
-
-  StepDisturbanceResponse out;
-  out.dt = step;
-  out.position.resize(static_cast<size_t>(steps) + 1);
-  for (int k = 0; k <= steps; ++k) {
-    const double t = k * step;
-    double p = 0.5 * t * t;
-    if (k >= m) p -= ha[static_cast<size_t>(k - m)] + hb[static_cast<size_t>(k - m)];
-    if (k >= 2 * m) p += hc[static_cast<size_t>(k - 2 * m)];
-    out.position[static_cast<size_t>(k)] = p / mass;
-  }
-  for (int k = 0; k <= steps; ++k) {
-    const double p = out.position[static_cast<size_t>(k)];
-    if (std::abs(p) > out.peak) {
-      out.peak = std::abs(p);
-      out.peak_time = k * step;
-    }
-    if (k > 0) {
-      const double q = out.position[static_cast<size_t>(k - 1)];
-      out.iae += 0.5 * step * (std::abs(p) + std::abs(q));
-      out.ise += 0.5 * step * (p * p + q * q);
-    }
-  }
-  out.final_value = out.position.back();
-
-  // exact integral: the s^3 coefficient of (1 - T_v)(1 - T)/M
-  const std::vector<double> e = delay_series(delay, 4);
-  std::vector<double> one_minus_tv = series_product(tv.taylor(4), e);
-  std::vector<double> one_minus_t = series_product((tp * tv).taylor(4), e);
-  for (auto* v : {&one_minus_tv, &one_minus_t}) {
-    for (double& c : *v) c = -c;
-    (*v)[0] += 1.0;
-  }
-  const std::vector<double> product = series_product(one_minus_tv, one_minus_t);
-  // p decays (and its integral exists) only if the product has a zero of order >= 3
-  const bool decays = std::abs(product[0]) < kZeroCoefficient &&
-                      std::abs(product[1]) < kZeroCoefficient &&
-                      std::abs(product[2]) < kZeroCoefficient;
-  out.integral = decays ? product[3] / mass : std::numeric_limits<double>::quiet_NaN();
-  out.sensitivity_zero_order = 0;
-  while (out.sensitivity_zero_order < 4 &&
-         std::abs(one_minus_t[static_cast<size_t>(out.sensitivity_zero_order)]) < kZeroCoefficient)
-    ++out.sensitivity_zero_order;
-  return out;
-}
-
-PositionDesignComparison compare_position_designs(const LoopDesignSpec& velocity,
-                                                  const LoopDesignSpec& position, double mass,
-                                                  double horizon, double dt) {
-  PositionDesignComparison out;
-  out.velocity = design_loop(velocity);
-  out.ideal = design_loop(position);
-  out.true_plant = design_position_loop_true_plant(position, out.velocity.T0);
-  out.ideal_response = step_disturbance_response(out.velocity, out.ideal, mass, horizon, dt);
-  out.true_plant_response =
-      step_disturbance_response(out.velocity, out.true_plant, mass, horizon, dt);
-  return out;
 }
 
 }  // namespace sliderlab::control

@@ -19,6 +19,10 @@
 // With no condition (Q = 0) the factor s + K cancels too: T0 = K/(s+K), C0 = K (3.26).
 // Ramp tracking (T0'(0) = 0) and constant rejection (T0'(0) = Td) conflict unless Td = 0,
 // where they coincide; either way the system is singular and the design throws.
+//
+// Siblings: taylor_series.h (the series the conditions are written in),
+// disturbance_response.h (what a pair of these designs does to a step force),
+// state_space.h (the realisation the controller blocks and the responses share).
 #pragma once
 
 #include <optional>
@@ -39,7 +43,7 @@ struct DesignObjective {
   // sine_disturbance (needs wd > 0); "step" alone is plain step tracking. "ramp" is ramp
   // tracking and implies nothing else; ramp_disturbance implies constant_disturbance (a
   // triple zero contains the double one). wd is ignored without sine_disturbance.
-  // Throws std::invalid_argument naming the bad term.
+  // Throws util::FieldError blaming "objective" (naming the bad term) or "wd".
   static DesignObjective parse(const std::string& text, std::optional<double> wd);
   // canonical '+'-joined text that parse() reads back ("step" when nothing is set)
   std::string to_string() const;
@@ -71,8 +75,10 @@ struct LoopDesign {
   TransferFunction inner = TransferFunction::gain(1.0);
 };
 
-// Throws std::invalid_argument on an unsolvable or ill-posed spec (K <= 0, wrong number
-// of free poles, unstable denQ, conflicting or dependent conditions, non-finite numbers).
+// Throws util::FieldError (a std::invalid_argument) naming the parameter it blames on an
+// unsolvable or ill-posed spec: "K" (K <= 0), "delay" (Td < 0), "wd" (wd <= 0), "alpha4",
+// "alpha5", ... (a missing or superfluous free pole, an unstable denQ), "objective"
+// (conflicting or dependent conditions); any of them when not finite.
 LoopDesign design_loop(const LoopDesignSpec& spec);
 
 // Position loop designed against its true plant P(s) = T0v(s) e^{-Td s}/s instead of the
@@ -90,46 +96,9 @@ LoopDesign design_loop(const LoopDesignSpec& spec);
 // loop is T0 T0v e^{-Td s}; the classical Smith predictor with model T0v/s and internal
 // controller s T0/(1 - T0v T0) gives the same loop. Step-only (Q = 0) and ramp tracking
 // with a ramp-designed velocity loop (T0v'(0) = 0) reproduce the thesis' design exactly.
-// T0v must be proper, stable and have T0v(0) = 1. The result's T0 is the position factor
+// T0v must be proper, stable and have T0v(0) = 1 (else std::invalid_argument, blaming no
+// field: T0v is designed, not given). The result's T0 is the position factor
 // (inner = T0v); its residuals are those of the full loop T0 T0v e^{-Td s}.
 LoopDesign design_position_loop_true_plant(const LoopDesignSpec& spec, const TransferFunction& T0v);
-
-// Response of the position p (m) to a unit step force disturbance d at t = 0 in the cascade
-// M v' = u(t - Td) + d, p' = v, with C_v and C_p in the Smith structures above:
-//   p/d = (1 - T0v e^{-Td s}) (1 - T0p T0v e^{-Td s}) / (M s^2).
-// Computed exactly at the grid points t_k = k dt (matrix exponential of each rational term;
-// dt is rounded so that Td is a whole number of steps).
-struct StepDisturbanceResponse {
-  double dt = 0;                   // s
-  std::vector<double> position;    // p(k dt), m
-  double peak = 0;                 // max |p|, m
-  double peak_time = 0;            // s
-  double iae = 0;                  // integral of |p| over the horizon, m s
-  double ise = 0;                  // integral of p^2 over the horizon, m^2 s
-  double integral = 0;             // exact integral of p over [0, inf), m s; NaN if p does
-                                   // not decay (zero of (1-T_v)(1-T) at 0 of order < 3)
-  double final_value = 0;          // p at the horizon, m
-  int sensitivity_zero_order = 0;  // order of the zero of 1 - T0p T0v e^{-Td s} at s = 0
-};
-
-// velocity.T0 is T0v and position.T0 is T0p (from design_loop or the true-plant design);
-// both must carry the same delay. mass in kg, horizon and dt in s.
-StepDisturbanceResponse step_disturbance_response(const LoopDesign& velocity,
-                                                  const LoopDesign& position, double mass,
-                                                  double horizon, double dt);
-
-// The thesis' position design (ideal inner loop) against the true-plant one for the same
-// specs, with the step-disturbance response of each.
-struct PositionDesignComparison {
-  LoopDesign velocity;
-  LoopDesign ideal;       // design_loop(position)
-  LoopDesign true_plant;  // design_position_loop_true_plant(position, velocity.T0)
-  StepDisturbanceResponse ideal_response;
-  StepDisturbanceResponse true_plant_response;
-};
-
-PositionDesignComparison compare_position_designs(const LoopDesignSpec& velocity,
-                                                  const LoopDesignSpec& position, double mass,
-                                                  double horizon = 20.0, double dt = 1e-3);
 
 }  // namespace sliderlab::control

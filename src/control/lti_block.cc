@@ -3,31 +3,29 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "control/state_space.h"
+
 namespace sliderlab::control {
 
-LtiBlock::LtiBlock(const TransferFunction& tf, double dt) {
+LtiBlock::Discrete LtiBlock::discretise(const TransferFunction& tf, double dt) {
   if (!(dt > 0)) throw std::invalid_argument("LtiBlock: dt must be > 0");
-  if (tf.den.is_zero()) throw std::invalid_argument("LtiBlock: zero denominator");
-  if (!tf.is_proper()) throw std::invalid_argument("LtiBlock: improper " + tf.to_string());
-  const TransferFunction monic = tf.normalized();
-  n_ = monic.den.degree();
-  d_ = monic.num.coefficient(n_);
-  // strictly proper remainder num - D den, realised in controllable canonical form
-  const Polynomial remainder = monic.num - monic.den * d_;
-  if (n_ == 0) return;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n_, n_);
-  for (int i = 0; i + 1 < n_; ++i) a(i, i + 1) = 1.0;
-  for (int j = 0; j < n_; ++j) a(n_ - 1, j) = -monic.den.coefficient(j);
-  c_ = Eigen::VectorXd(n_);
-  for (int j = 0; j < n_; ++j) c_(j) = remainder.coefficient(j);
+  const StateSpace ss = realise(tf);
+  const int n = ss.order();
+  Discrete out;
+  out.d = ss.D;
+  if (n == 0) return out;
+  out.c = ss.C.transpose();
   // ZOH: exp([[A, B], [0, 0]] dt) = [[Ad, Bd], [0, 1]]
-  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n_ + 1, n_ + 1);
-  augmented.topLeftCorner(n_, n_) = a * dt;
-  augmented(n_ - 1, n_) = dt;
+  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  augmented.topLeftCorner(n, n) = ss.A * dt;
+  augmented.topRightCorner(n, 1) = ss.B * dt;
   const Eigen::MatrixXd phi = augmented.exp();
-  ad_ = phi.topLeftCorner(n_, n_);
-  bd_ = phi.topRightCorner(n_, 1);
-  x_ = Eigen::VectorXd::Zero(n_);
+  out.ad = phi.topLeftCorner(n, n);
+  out.bd = phi.topRightCorner(n, 1);
+  return out;
 }
+
+LtiBlock::LtiBlock(const TransferFunction& tf, double dt)
+    : model_(discretise(tf, dt)), x_(Eigen::VectorXd::Zero(model_.c.size())) {}
 
 }  // namespace sliderlab::control

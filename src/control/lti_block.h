@@ -2,9 +2,11 @@
 //
 //   u -> [num(s)/den(s)] -> y
 //
-// Discretised exactly for an input held over each tick (zero-order hold) through the
+// The continuous realisation (A, B, C, D) is state_space.h's controllable canonical form,
+// discretised exactly for an input held over each tick (zero-order hold) through the
 // matrix exponential of [[A, B], [0, 0]] dt, so the DC gain and the poles (z = e^{p dt})
-// are exact. y_k = C x_k + D u_k; x_{k+1} = Ad x_k + Bd u_k.
+// are exact. y_k = C x_k + D u_k; x_{k+1} = Ad x_k + Bd u_k. The matrices are fixed at
+// construction; x is the only state.
 #pragma once
 
 #include <Eigen/Dense>
@@ -19,10 +21,10 @@ class LtiBlock {
   LtiBlock(const TransferFunction& tf, double dt);
 
   // output for input u at this tick, without advancing the state
-  double output(double u) const { return (n_ ? c_.dot(x_) : 0.0) + d_ * u; }
+  double output(double u) const { return (order() ? model_.c.dot(x_) : 0.0) + model_.d * u; }
   // advances the state by one tick with u held
   void advance(double u) {
-    if (n_) x_ = ad_ * x_ + bd_ * u;
+    if (order()) x_ = model_.ad * x_ + model_.bd * u;
   }
   double step(double u) {
     const double y = output(u);
@@ -30,15 +32,20 @@ class LtiBlock {
     return y;
   }
   void reset() { x_.setZero(); }
-  bool strictly_proper() const { return d_ == 0.0; }
-  int order() const { return n_; }
+  bool strictly_proper() const { return model_.d == 0.0; }
+  int order() const { return static_cast<int>(model_.c.size()); }
 
  private:
-  int n_ = 0;
-  Eigen::MatrixXd ad_;
-  Eigen::VectorXd bd_;
-  Eigen::VectorXd c_;
-  double d_ = 0;
+  // the zero-order-hold image of the realisation
+  struct Discrete {
+    Eigen::MatrixXd ad;
+    Eigen::VectorXd bd;
+    Eigen::VectorXd c;
+    double d = 0;
+  };
+  static Discrete discretise(const TransferFunction& tf, double dt);
+
+  const Discrete model_;
   Eigen::VectorXd x_;
 };
 
