@@ -1,7 +1,8 @@
 #include "cli/design_command.h"
 
+#include <algorithm>
 #include <boost/program_options.hpp>
-#include <cmath>
+#include <complex>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -9,18 +10,30 @@
 #include <stdexcept>
 
 #include "cli/command_line.h"
+#include "cli/exit_codes.h"
+#include "control/design.h"
+#include "scenario/loop_models.h"
 #include "scenario/scenario.h"
+#include "util/field_error.h"
 
 namespace sliderlab::cli {
 
 namespace po = boost::program_options;
 using control::LoopDesign;
 using control::LoopDesignSpec;
+using control::TransferFunction;
+using scenario::DesignedLoop;
 
 namespace {
 
-nlohmann::json tf_json(const control::TransferFunction& tf) {
+nlohmann::json tf_json(const TransferFunction& tf) {
   return {{"num", tf.num.descending()}, {"den", tf.den.descending()}};
+}
+
+nlohmann::json roots_json(const std::vector<std::complex<double>>& roots) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : roots) out.push_back({r.real(), r.imag()});
+  return out;
 }
 
 std::string format_root(std::complex<double> r) {
@@ -30,6 +43,15 @@ std::string format_root(std::complex<double> r) {
   if (r.imag() != 0.0) out << (r.imag() < 0 ? " - " : " + ") << std::abs(r.imag()) << "j";
   return out.str();
 }
+
+void print_poles(std::ostream& out, const std::string& of,
+                 const std::vector<std::complex<double>>& poles) {
+  out << "  poles of " << of << ":";
+  for (const auto& p : poles) out << "  " << format_root(p);
+  out << "\n";
+}
+
+// ---- Smith designs ---------------------------------------------------------------------
 
 // T0's denominator is (s+K)^2 denQ by construction (s+K for Q = 0): report its roots from
 // the factors, since a numerical root finder splits the double pole by ~sqrt(eps)
@@ -41,43 +63,49 @@ std::vector<std::complex<double>> t0_poles(const LoopDesignSpec& spec, const Loo
   return poles;
 }
 
-void print_text(std::ostream& out, const std::string& loop, const LoopDesignSpec& spec,
-                const LoopDesign& d) {
+// a position design imposed through the velocity loop T0v rather than the integrator
+bool designed_for_true_plant(const LoopDesign& d) {
+  return d.inner.den.degree() > 0;
+}
+
+void print_smith_text(std::ostream& out, const DesignedLoop& loop) {
+  const LoopDesignSpec& spec = loop.spec;
+  const LoopDesign& d = loop.design;
   std::ostringstream delay;
   delay << spec.delay;
   const std::string e = "e^{-" + delay.str() + " s}";
-  out << loop << " loop: objective " << spec.objective.to_string();
+  out << loop.loop << " loop: objective " << spec.objective.to_string();
   if (spec.objective.reject_sine_frequency)
     out << " (wd = " << *spec.objective.reject_sine_frequency << " rad/s)";
   out << ", K = " << spec.K << " 1/s, Td = " << spec.delay << " s";
   for (size_t i = 0; i < spec.q_denominator.size(); ++i)
     out << ", alpha" << i + 4 << " = " << spec.q_denominator[i];
+  if (designed_for_true_plant(d)) out << ", plant T0v(s) " << e << " / s";
   out << "\n";
   out << "  Q(s)  = " << d.Q.to_string() << "\n";
   out << "  C0(s) = " << d.C0.to_string() << "\n";
-  if (loop == "position") {
+  if (loop.loop == "position") {
     out << "  C_p(s) = C0(s) / (1 + C0(s) (1 - T0v(s) " << e << ") / s)\n";
     out << "  T(s)  = " << d.T0.to_string() << " * T_v(s)\n";
   } else {
     out << "  C_v(s) = M C0(s) / (1 + C0(s) (1 - " << e << ") / s)\n";
     out << "  T(s)  = " << d.T0.to_string() << " " << e << "\n";
   }
-  out << "  poles of T0:";
-  for (const auto& p : t0_poles(spec, d)) out << "  " << format_root(p);
-  out << "\n  residuals:\n";
+  print_poles(out, "T0", t0_poles(spec, d));
+  out << "  residuals:\n";
   for (const auto& r : d.residuals) out << "    " << r.condition << "  " << r.residual << "\n";
 }
 
-nlohmann::json to_json(const std::string& loop, const LoopDesignSpec& spec, const LoopDesign& d) {
-  nlohmann::json poles = nlohmann::json::array();
-  for (const auto& p : t0_poles(spec, d)) poles.push_back({p.real(), p.imag()});
+nlohmann::json smith_json(const DesignedLoop& loop) {
+  const LoopDesignSpec& spec = loop.spec;
+  const LoopDesign& d = loop.design;
   nlohmann::json residuals = nlohmann::json::array();
   nlohmann::json conditions = nlohmann::json::array();
   for (const auto& r : d.residuals) {
     residuals.push_back(r.residual);
     conditions.push_back(r.condition);
   }
-  nlohmann::json j = {{"loop", loop},
+  nlohmann::json j = {{"loop", loop.loop},
                       {"objective", spec.objective.to_string()},
                       {"K", spec.K},
                       {"delay", spec.delay},
@@ -85,61 +113,117 @@ nlohmann::json to_json(const std::string& loop, const LoopDesignSpec& spec, cons
                       {"Q", tf_json(d.Q)},
                       {"C0", tf_json(d.C0)},
                       {"T0", tf_json(d.T0)},
-                      {"poles", poles},
+                      {"poles", roots_json(t0_poles(spec, d))},
                       {"residuals", residuals},
                       {"conditions", conditions}};
   if (spec.objective.reject_sine_frequency) j["wd"] = *spec.objective.reject_sine_frequency;
+  if (designed_for_true_plant(d)) j["inner"] = tf_json(d.inner);
   return j;
 }
 
-double finite_option(const po::variables_map& vm, const std::string& name) {
-  const double x = vm[name].as<double>();
-  if (!std::isfinite(x)) throw UsageError("--" + name + " must be finite");
-  return x;
-}
-
-}  // namespace
-
-void print_designs(std::ostream& out,
-                   const std::vector<std::pair<std::string, LoopDesignSpec>>& loops, bool json) {
-  for (const auto& [loop, spec] : loops) {
-    const LoopDesign d = control::design_loop(spec);
+void print_smith(std::ostream& out, const std::vector<DesignedLoop>& loops, bool json) {
+  for (const DesignedLoop& loop : loops) {
     if (json)
-      out << to_json(loop, spec, d).dump() << "\n";
+      out << smith_json(loop).dump() << "\n";
     else
-      print_text(out, loop, spec, d);
+      print_smith_text(out, loop);
   }
 }
 
-namespace {
+// ---- P-P and PI-PI baselines -------------------------------------------------------------
 
-// `sliderlab design SCENARIO [--json] [--section.key=value ...]`: the scenario's loops
-int design_scenario_main(const std::vector<std::string>& args) {
-  bool json = false;
-  scenario::LoadOptions load;
-  for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--json")
-      json = true;
-    else
-      load.command_line.push_back(args[i]);
+// One baseline loop as the run builds it: command = scale C(s) (reference - measured).
+struct BaselineLoop {
+  std::string loop;  // velocity | position
+  const scenario::LoopSpec* spec;
+  TransferFunction C;
+  double scale = 1;    // kg for a mass-normalised velocity loop, else 1
+  TransferFunction T;  // closed loop on the rig without the delay, monic denominator
+  // PI rather than P: C has its integrator
+  bool integral() const { return C.den.degree() > 0; }
+};
+
+TransferFunction unity_feedback(const TransferFunction& loop_gain) {
+  return TransferFunction{loop_gain.num, loop_gain.den + loop_gain.num}.normalized();
+}
+
+// velocity: L = scale C / (M s) on the rig's mass; position: L = C T_v / s
+std::vector<BaselineLoop> baseline_loops(const scenario::Scenario& s) {
+  const control::Polynomial s_poly = control::Polynomial::monomial(1);
+  std::vector<BaselineLoop> loops;
+  const TransferFunction cv = scenario::baseline_controller(s, s.velocity_loop);
+  const double scale = scenario::baseline_force_scale(s);
+  const TransferFunction tv = unity_feedback({cv.num * scale, cv.den * s_poly * s.mass});
+  loops.push_back({"velocity", &s.velocity_loop, cv, scale, tv});
+  if (s.control_mode == "position") {
+    const TransferFunction cp = scenario::baseline_controller(s, s.position_loop);
+    loops.push_back({"position", &s.position_loop, cp, 1.0,
+                     unity_feedback({cp.num * tv.num, cp.den * tv.den * s_poly})});
   }
-  try {
-    const scenario::Scenario s = scenario::load(args.front(), load);
-    std::vector<std::pair<std::string, LoopDesignSpec>> loops;
-    for (const auto& designed : scenario::design_loops(s))
-      loops.emplace_back(designed.loop, designed.spec);
-    print_designs(std::cout, loops, json);
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "sliderlab design: " << e.what() << "\n";
-    return 2;
+  return loops;
+}
+
+// P in 1/s and I in 1/s^2 on the mass-normalised plant 1/s, N s/m and N/m on 1/(M s)
+std::pair<std::string, std::string> gain_units(const BaselineLoop& b) {
+  if (b.loop == "velocity" && !b.spec->mass_normalised) return {"N s/m", "N/m"};
+  return {"1/s", "1/s^2"};
+}
+
+void print_baseline_text(std::ostream& out, const scenario::Scenario& s, const BaselineLoop& b) {
+  const auto [p_unit, i_unit] = gain_units(b);
+  out << b.loop << " loop: " << s.controller_type << " baseline, P = " << b.spec->P << " "
+      << p_unit;
+  if (b.integral()) out << ", I = " << b.spec->I << " " << i_unit;
+  out << "\n  C(s)  = " << b.C.to_string() << "\n";
+  std::ostringstream delay;
+  delay << s.delay;
+  if (b.loop == "velocity") {
+    out << "  u = ";
+    if (b.spec->mass_normalised) out << b.scale << " kg * ";
+    out << "C(s) (v_ref - v), the rig's plant e^{-" << delay.str() << " s} / (" << s.mass
+        << " s)\n";
+  } else {
+    out << "  v_cmd = C(s) (r_p - p), around the velocity loop\n";
+  }
+  out << "  T0(s) = " << b.T.to_string() << "  (" << (b.loop == "velocity" ? "" : "cascade ")
+      << "closed loop without the delay)\n";
+  print_poles(out, "T0", b.T.poles());
+}
+
+nlohmann::json baseline_json(const scenario::Scenario& s, const BaselineLoop& b) {
+  nlohmann::json j = {{"loop", b.loop},
+                      {"controller", s.controller_type},
+                      {"P", b.spec->P},
+                      {"scale", b.scale},
+                      {"C", tf_json(b.C)},
+                      {"T0", tf_json(b.T)},
+                      {"poles", roots_json(b.T.poles())}};
+  if (b.integral()) j["I"] = b.spec->I;
+  return j;
+}
+
+void print_scenario_design(std::ostream& out, const scenario::Scenario& s, bool json) {
+  if (s.controller_type == "smith") {
+    print_smith(out, scenario::design_loops(s), json);
+    return;
+  }
+  if (s.controller_type == "open_loop") {
+    if (!json)
+      out << s.name << ": controller.type = open_loop drives the rig without feedback: there is "
+          << "no controller to design\n";
+    return;
+  }
+  for (const BaselineLoop& b : baseline_loops(s)) {
+    if (json)
+      out << baseline_json(s, b).dump() << "\n";
+    else
+      print_baseline_text(out, s, b);
   }
 }
 
-}  // namespace
+// ---- one design from flags -----------------------------------------------------------------
 
-int design_main(const std::vector<std::string>& args) {
-  if (!args.empty() && !args.front().starts_with("-")) return design_scenario_main(args);
+po::options_description design_options() {
   po::options_description desc("sliderlab design options");
   // clang-format off
   desc.add_options()
@@ -154,78 +238,95 @@ int design_main(const std::vector<std::string>& args) {
       ("loop", po::value<std::string>()->default_value("velocity"), "velocity | position")
       ("json", "one JSON object per loop");
   // clang-format on
+  return desc;
+}
+
+const char* const kDesignFlags[] = {"objective", "K", "delay", "alpha4", "alpha5", "wd"};
+
+// The design engine blames its parameters by the names these flags carry; anything else it
+// rejects is the objective's doing.
+UsageError flag_error(const std::invalid_argument& e) {
+  std::string flag = "objective";
+  if (const auto* field = dynamic_cast<const util::FieldError*>(&e))
+    for (const char* known : kDesignFlags)
+      if (field->field() == known) flag = known;
+  return UsageError("--" + flag + ": " + e.what());
+}
+
+DesignedLoop design_from_flags(const po::variables_map& vm) {
+  for (const char* required : {"objective", "K", "delay"})
+    if (!vm.count(required)) throw UsageError(std::string("--") + required + " is required");
+  if (vm.count("alpha5") && !vm.count("alpha4")) throw UsageError("--alpha5 needs --alpha4");
+  const std::string loop = vm["loop"].as<std::string>();
+  if (loop != "velocity" && loop != "position")
+    throw UsageError("--loop must be velocity or position, not '" + loop + "'");
   try {
-    po::variables_map vm;
-    const auto style =
-        po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-    const po::parsed_options parsed =
-        po::command_line_parser(args).options(desc).style(style).run();
-    const auto extra = po::collect_unrecognized(parsed.options, po::include_positional);
-    if (!extra.empty()) throw UsageError("unexpected argument '" + extra.front() + "'");
-    po::store(parsed, vm);
-    po::notify(vm);
+    LoopDesignSpec spec;
+    spec.K = vm["K"].as<double>();
+    spec.delay = vm["delay"].as<double>();
+    std::optional<double> wd;
+    if (vm.count("wd")) wd = vm["wd"].as<double>();
+    spec.objective = control::DesignObjective::parse(vm["objective"].as<std::string>(), wd);
+    if (wd && !spec.objective.reject_sine_frequency)
+      throw UsageError("--wd is only used with the sine_disturbance objective");
+    for (const char* alpha : {"alpha4", "alpha5"})
+      if (vm.count(alpha)) spec.q_denominator.push_back(vm[alpha].as<double>());
+    const LoopDesign design = control::design_loop(spec);
+    return {loop, spec, design};
+  } catch (const std::invalid_argument& e) {
+    throw flag_error(e);
+  }
+}
+
+}  // namespace
+
+int design_main(const std::vector<std::string>& args) {
+  const po::options_description options = design_options();
+  try {
+    const CommandLine line = parse_command_line(args, options);
+    const po::variables_map& vm = line.options;
     if (vm.count("help")) {
       std::cout << "usage: sliderlab design SCENARIO.ini [--json] [--section.key=value ...]\n"
                    "       sliderlab design --objective TEXT --K X --delay X [--alpha4 X] "
                    "[--alpha5 X] [--wd X] [--loop velocity|position] [--json]\n"
-                << desc;
-      return 0;
+                << options << "\nexit codes: 0 ok, 2 bad input\n";
+      return kExitOk;
     }
-    for (const char* required : {"objective", "K", "delay"})
-      if (!vm.count(required)) throw UsageError(std::string("--") + required + " is required");
-
-    LoopDesignSpec spec;
-    spec.K = finite_option(vm, "K");
-    if (spec.K <= 0) throw UsageError("--K must be > 0");
-    spec.delay = finite_option(vm, "delay");
-    if (spec.delay < 0) throw UsageError("--delay must be >= 0");
-    std::optional<double> wd;
-    if (vm.count("wd")) wd = finite_option(vm, "wd");
-    try {
-      spec.objective = control::DesignObjective::parse(vm["objective"].as<std::string>(), wd);
-    } catch (const std::invalid_argument& e) {
-      const bool about_wd = std::string(e.what()).find("wd") != std::string::npos;
-      throw UsageError(std::string(about_wd ? "--wd: " : "--objective: ") + e.what());
-    }
-    if (wd && !spec.objective.reject_sine_frequency)
-      throw UsageError("--wd is only used with the sine_disturbance objective");
-
-    const size_t needed = static_cast<size_t>(std::max(spec.objective.condition_count() - 1, 0));
-    if (vm.count("alpha5") && !vm.count("alpha4")) throw UsageError("--alpha5 needs --alpha4");
-    if (vm.count("alpha4")) spec.q_denominator.push_back(finite_option(vm, "alpha4"));
-    if (vm.count("alpha5")) spec.q_denominator.push_back(finite_option(vm, "alpha5"));
-    if (spec.q_denominator.size() != needed) {
-      std::ostringstream msg;
-      const size_t got = spec.q_denominator.size();
-      // name the missing or the superfluous option
-      msg << (needed > got ? (got == 0 ? "--alpha4" : "--alpha5")
-                           : (got == 2 ? "--alpha5" : "--alpha4"))
-          << ": objective '" << spec.objective.to_string() << "' takes " << needed
-          << " free pole parameter(s) of Q, got " << spec.q_denominator.size();
-      throw UsageError(msg.str());
-    }
-
-    const std::string loop = vm["loop"].as<std::string>();
-    if (loop != "velocity" && loop != "position")
-      throw UsageError("--loop must be velocity or position, not '" + loop + "'");
-
+    const bool json = vm.count("json") > 0;
     std::ostringstream out;
-    try {
-      print_designs(out, {{loop, spec}}, vm.count("json") > 0);
-    } catch (const std::invalid_argument& e) {
-      // the engine's remaining errors concern Q's poles or the conditions themselves
-      const bool about_poles = std::string(e.what()).find("Hurwitz") != std::string::npos;
-      throw UsageError(std::string(about_poles ? "--alpha4/--alpha5: " : "--objective: ") +
-                       e.what());
+    // a design flag means a design from flags: every other word is then out of place
+    std::optional<std::string> flag;
+    for (const char* name : kDesignFlags)
+      if (!flag && vm.count(name)) flag = name;
+    if (!flag && !vm["loop"].defaulted()) flag = "loop";
+    if (flag || !line.file) {
+      // the scenario words hold the file too (the scenario parser skips it)
+      std::vector<std::string> extra = line.scenario_keys;
+      if (line.file) extra.erase(std::find(extra.begin(), extra.end(), *line.file));
+      if (!extra.empty()) throw UsageError("unexpected argument '" + extra.front() + "'");
+      if (line.file)
+        throw UsageError("'" + *line.file + "': a design from flags (--" + *flag +
+                         ") takes no scenario; a scenario takes loop keys, e.g. --velocity_loop.K");
+      print_smith(out, {design_from_flags(vm)}, json);
+    } else {
+      scenario::LoadOptions load;
+      load.command_line = line.scenario_keys;
+      print_scenario_design(out, scenario::load(*line.file, load), json);
     }
     std::cout << out.str();
-    return 0;
+    return kExitOk;
   } catch (const UsageError& e) {
     std::cerr << "sliderlab design: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   } catch (const po::error& e) {
     std::cerr << "sliderlab design: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << "sliderlab design: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "sliderlab design: " << e.what() << "\n";
+    return kExitFailure;
   }
 }
 

@@ -1,30 +1,26 @@
-// `sliderlab design`: prints the Smith-predictor internal controllers of the design engine.
+// `sliderlab design`: prints the controllers a run uses, or one Smith design from flags.
 //
+//   sliderlab design SCENARIO [--json] [--section.key=value ...]
 //   sliderlab design --objective TEXT --K X --delay X [--alpha4 X] [--alpha5 X] [--wd X]
 //                    [--loop velocity|position] [--json]
 //
-// For each loop: C0(s), the structure of C_v or C_p, T(s) = T0(s) e^{-Td s}, the poles of
-// T0 and the residual of every interpolation condition. --json prints one object per loop,
-// coefficients highest power first.
+// With a scenario: exactly the controllers its run builds. For smith, each loop's design as
+// scenario::design_loops makes it (so position_loop.plant = velocity_loop prints the
+// true-plant design): C0(s), the structure of C_v or C_p, T(s) = T0(s) e^{-Td s}, the poles
+// of T0 and the residual of every interpolation condition. For p-p and pi-pi, each loop's
+// C(s) = P or (P s + I)/s with its force scale and the closed loop on the rig without the
+// delay, with its poles. For open_loop there is no controller (and no JSON object).
+// --json prints one object per loop, coefficients highest power first.
+//
+// Bad input: one line on stderr naming the flag or the scenario key, exit 2.
 #pragma once
 
-#include <ostream>
 #include <string>
-#include <utility>
 #include <vector>
-
-#include "control/design.h"
 
 namespace sliderlab::cli {
 
-// args are the words after "design"; returns the process exit code (2 on a usage error,
-// reported as one line on stderr naming the option).
+// args are the words after "design"; returns the process exit code (cli/exit_codes.h).
 int design_main(const std::vector<std::string>& args);
-
-// Designs and prints each (loop name, spec); the name is "velocity" or "position".
-// Throws std::invalid_argument from the design engine.
-void print_designs(std::ostream& out,
-                   const std::vector<std::pair<std::string, control::LoopDesignSpec>>& loops,
-                   bool json);
 
 }  // namespace sliderlab::cli
