@@ -38,9 +38,10 @@ class Cascade final : public ForceController {
   double velocity_reference() const override { return v_ref_; }
 
  private:
-  std::unique_ptr<LoopController> position_;
-  std::unique_ptr<LoopController> velocity_;
-  double v_ref_ = 0;
+  // the loops are fixed at construction; their state is theirs to reset
+  const std::unique_ptr<LoopController> position_;
+  const std::unique_ptr<LoopController> velocity_;
+  double v_ref_ = 0;  // m/s
 };
 
 }  // namespace sliderlab::control

@@ -24,8 +24,8 @@ class DelayLine {
   void reset();
 
  private:
-  int ticks_;
-  std::vector<double> buffer_;
+  const int ticks_;
+  std::vector<double> buffer_;  // ticks_ samples, the oldest at head_
   int head_ = 0;
   double sum_ = 0;
   int since_resum_ = 0;

@@ -24,7 +24,7 @@ class FeedbackLoop final : public LoopController {
 
  private:
   LtiBlock c_;
-  double scale_;
+  const double scale_;  // kg on the mass-normalised velocity plant, else 1
 };
 
 }  // namespace sliderlab::control

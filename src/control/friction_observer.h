@@ -32,12 +32,12 @@ class FrictionObserver final : public FrictionEstimator {
   double f_hat() const override;  // a_hat sgn(v)
 
  private:
-  std::unique_ptr<ObserverFunction> g_;
-  double mass_;
-  double dt_;
-  double initial_estimate_;
-  double z_ = 0;
-  double v_ = 0;
+  const std::unique_ptr<const ObserverFunction> g_;
+  const double mass_;              // model M, kg
+  const double dt_;                // s
+  const double initial_estimate_;  // a_hat at reset, N
+  double z_ = 0;                   // N
+  double v_ = 0;                   // last measured velocity, m/s
 };
 
 }  // namespace sliderlab::control

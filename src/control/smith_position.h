@@ -30,7 +30,7 @@ class SmithPositionController final : public LoopController {
   LtiBlock complement_;  // (1 - T0v)/s
   LtiBlock t0v_;         // T0v on the window sum
   DelayLine window_;
-  double dt_;
+  const double dt_;  // s
 };
 
 }  // namespace sliderlab::control

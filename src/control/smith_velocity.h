@@ -25,8 +25,8 @@ class SmithVelocityController final : public LoopController {
  private:
   LtiBlock c0v_;
   DelayLine window_;
-  double mass_;
-  double dt_;
+  const double mass_;  // model M, kg
+  const double dt_;    // s
 };
 
 }  // namespace sliderlab::control

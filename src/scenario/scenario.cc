@@ -700,12 +700,8 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
         s.observer_initial_estimate);
   } else if (s.observer_enabled) {
     // the identified law is the rig's own, built a second time (it holds no state)
-    std::shared_ptr<friction::FrictionModel> identified =
-        make_friction_model(s, friction::ZeroSpeedMode::naive);
-    const auto* law = dynamic_cast<const friction::StaticFriction*>(identified.get());
     setup.observer = std::make_unique<control::FixedCompensation>(
-        [identified, law](double v, double t) { return law->law().kinetic(v, t); }, s.fixed_error,
-        s.dt);
+        make_friction_model(s, friction::ZeroSpeedMode::naive), s.fixed_error, s.dt);
   }
   setup.compensate = s.observer_enabled;
   setup.placement = s.compensation == "command" ? sim::CompensationPlacement::command
