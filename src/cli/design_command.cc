@@ -278,6 +278,12 @@ DesignedLoop design_from_flags(const po::variables_map& vm) {
   }
 }
 
+// a command line, scenario or design that cannot be used as given, rather than a failure
+bool is_bad_input(const std::exception& e) {
+  return dynamic_cast<const UsageError*>(&e) || dynamic_cast<const po::error*>(&e) ||
+         dynamic_cast<const scenario::ScenarioError*>(&e);
+}
+
 }  // namespace
 
 int design_main(const std::vector<std::string>& args) {
@@ -289,7 +295,7 @@ int design_main(const std::vector<std::string>& args) {
       std::cout << "usage: sliderlab design SCENARIO.ini [--json] [--section.key=value ...]\n"
                    "       sliderlab design --objective TEXT --K X --delay X [--alpha4 X] "
                    "[--alpha5 X] [--wd X] [--loop velocity|position] [--json]\n"
-                << options << "\nexit codes: 0 ok, 2 bad input\n";
+                << options << "\nexit codes: 0 ok, 1 failure, 2 bad input\n";
       return kExitOk;
     }
     const bool json = vm.count("json") > 0;
@@ -302,7 +308,9 @@ int design_main(const std::vector<std::string>& args) {
     if (flag || !line.file) {
       // the scenario words hold the file too (the scenario parser skips it)
       std::vector<std::string> extra = line.scenario_keys;
-      if (line.file) extra.erase(std::find(extra.begin(), extra.end(), *line.file));
+      if (const auto it = std::find(extra.begin(), extra.end(), line.file.value_or(""));
+          it != extra.end())
+        extra.erase(it);
       if (!extra.empty()) throw UsageError("unexpected argument '" + extra.front() + "'");
       if (line.file)
         throw UsageError("'" + *line.file + "': a design from flags (--" + *flag +
@@ -315,18 +323,9 @@ int design_main(const std::vector<std::string>& args) {
     }
     std::cout << out.str();
     return kExitOk;
-  } catch (const UsageError& e) {
-    std::cerr << "sliderlab design: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const po::error& e) {
-    std::cerr << "sliderlab design: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "sliderlab design: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sliderlab design: " << e.what() << "\n";
-    return kExitFailure;
+    return is_bad_input(e) ? kExitBadInput : kExitFailure;
   }
 }
 
