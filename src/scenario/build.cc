@@ -73,12 +73,8 @@ std::unique_ptr<control::FrictionEstimator> make_observer(const Scenario& s) {
     }
     case ObserverType::fixed: {
       // the identified law is the rig's own, built a second time (it holds no state)
-      std::shared_ptr<friction::FrictionModel> identified =
-          make_friction_model(s, friction::ZeroSpeedMode::naive);
-      const auto* law = dynamic_cast<const friction::StaticFriction*>(identified.get());
       return std::make_unique<control::FixedCompensation>(
-          [identified, law](double v, double t) { return law->law().kinetic(v, t); }, s.fixed_error,
-          s.dt);
+          make_friction_model(s, friction::ZeroSpeedMode::naive), s.fixed_error, s.dt);
     }
   }
   return nullptr;
