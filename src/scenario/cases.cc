@@ -1,0 +1,39 @@
+#include "scenario/cases.h"
+
+namespace sliderlab::scenario {
+
+const std::vector<Case>& known_cases() {
+  static const std::vector<Case> cases = {
+      {"no_friction",
+       "friction off, observer off",
+       {{"friction.model", "none"}, {"observer.enabled", "false"}}},
+      {"uncompensated", "friction on, observer off", {{"observer.enabled", "false"}}},
+      {"compensated", "friction on, observer on", {{"observer.enabled", "true"}}},
+      {"compensated_actuator",
+       "observer on, F_hat applied after the delay",
+       {{"observer.enabled", "true"}, {"observer.compensation", "actuator"}}},
+      {"unmodified_observer",
+       "observer on, integrating u(t) instead of u(t - Td)",
+       {{"observer.enabled", "true"}, {"observer.input", "undelayed"}}},
+  };
+  return cases;
+}
+
+const std::vector<std::string>& default_case_names() {
+  static const std::vector<std::string> names = {"no_friction", "uncompensated", "compensated"};
+  return names;
+}
+
+const Case* find_case(std::string_view name) {
+  for (const Case& c : known_cases())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+LoadOptions with_case(LoadOptions base, const Case& c) {
+  base.overrides = c.keys;
+  base.overrides_source = "case " + c.name;
+  return base;
+}
+
+}  // namespace sliderlab::scenario
