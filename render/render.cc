@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <boost/program_options.hpp>
-#include <iostream>
 #include <memory>
 #include <optional>
 #include <regex>
@@ -100,14 +98,6 @@ std::string lane_label(const fs::path& dir) {
   if (label.empty() || label == "." || label == "..")
     label = fs::absolute(normal).lexically_normal().filename().string();
   return label.empty() ? "run" : label;
-}
-
-// One line on stderr; library messages start with "render: ", which the command name replaces.
-void print_error(const std::string& message) {
-  const std::string_view prefix = "render: ";
-  std::string_view text = message;
-  if (text.substr(0, prefix.size()) == prefix) text.remove_prefix(prefix.size());
-  std::cerr << "sliderlab render: " << text << "\n";
 }
 
 int png_thread_count() {
@@ -211,81 +201,6 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
     lanes.push_back({lane_label(dir), report::read_trace_csv(dir / "trace.csv")});
   }
   return lanes;
-}
-
-int render_main(const std::vector<std::string>& args) {
-  namespace po = boost::program_options;
-  RenderOptions options;
-  std::string out;
-  std::vector<std::string> dirs;
-  bool no_png = false;
-  bool no_video = false;
-  po::options_description visible("options");
-  visible.add_options()                                                                          //
-      ("out", po::value(&out), "output directory (default: first DIR/render)")                   //
-      ("width", po::value(&options.width)->default_value(options.width), "frame width, px")      //
-      ("height", po::value(&options.height)->default_value(options.height), "frame height, px")  //
-      ("fps", po::value(&options.fps)->default_value(options.fps), "video frames per second")    //
-      ("speed", po::value(&options.speed)->default_value(options.speed),
-       "sim seconds per video second (<1 slow motion, >1 time lapse)")  //
-      ("start", po::value(&options.start)->default_value(options.start),
-       "first frame's time, s")  //
-      ("end", po::value(&options.end)->default_value(options.end),
-       "last frame's time, s (<0: end of the longest trace)")        //
-      ("no-png", po::bool_switch(&no_png), "write no PNG sequence")  //
-      ("no-video", po::bool_switch(&no_video), "write no mp4")       //
-      ("help,h", "show this help");
-  po::options_description all;
-  all.add(visible).add_options()("dirs", po::value(&dirs));
-  po::positional_options_description positional;
-  positional.add("dirs", -1);
-  const char* usage =
-      "usage: sliderlab render DIR [DIR ...] [options]\n"
-      "Renders runs to DIR/render/frame_000000.png ... and video.mp4, one lane per DIR.\n"
-      "Each DIR holds a trace.csv, or is a compare output (its cases become the lanes).\n";
-  try {
-    po::variables_map values;
-    const int style =
-        po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-    po::store(po::command_line_parser(args).options(all).positional(positional).style(style).run(),
-              values);
-    if (values.count("help")) {
-      std::cout << usage << visible;
-      return 0;
-    }
-    po::notify(values);
-  } catch (const po::error& error) {
-    std::cerr << "sliderlab render: " << error.what() << "\n";
-    return 2;
-  }
-  if (dirs.empty()) {
-    std::cerr << "sliderlab render: no run directory given (see --help)\n";
-    return 2;
-  }
-  options.png = !no_png;
-  options.video = !no_video;
-  options.out_dir = out.empty() ? fs::path(dirs.front()) / "render" : fs::path(out);
-
-  std::vector<Lane> lanes;
-  try {
-    lanes = load_lanes(std::vector<fs::path>(dirs.begin(), dirs.end()));
-    validate_render(lanes, options);
-  } catch (const std::exception& error) {
-    print_error(error.what());
-    return 2;
-  }
-  try {
-    const RenderResult result = render_lanes(lanes, options);
-    if (result.ffmpeg_missing)
-      std::cerr << "sliderlab render: ffmpeg is not on PATH; no video written\n";
-    std::cout << "rendered " << result.frames << " frames of " << lanes.size() << " lane"
-              << (lanes.size() == 1 ? "" : "s") << " to " << result.out_dir.string() << "\n";
-    if (!result.video.empty()) std::cout << "video: " << result.video.string() << "\n";
-  } catch (const std::exception& error) {
-    print_error(error.what());
-    return 1;
-  }
-  return 0;
 }
 
 }  // namespace sliderlab::render

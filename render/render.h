@@ -60,11 +60,4 @@ void validate_render(const std::vector<Lane>& lanes, const RenderOptions& option
 // case subdirectories in name order. Throws std::runtime_error naming the bad file.
 std::vector<Lane> load_lanes(const std::vector<std::filesystem::path>& dirs);
 
-// `sliderlab render DIR [DIR ...] [--out DIR] [--width N] [--height N] [--fps F] [--speed S]
-//  [--start T] [--end T] [--no-png] [--no-video] [--help]`.
-// args are the words after `sliderlab render`. --out defaults to the first DIR + "/render".
-// Returns 0 on success, 2 on bad input (a one-line error on stderr naming the file or
-// option), 1 when rendering or encoding fails.
-int render_main(const std::vector<std::string>& args);
-
 }  // namespace sliderlab::render

@@ -11,7 +11,7 @@ foreach(source ${test_sources})
   add_executable(${stem} ${source})
   target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
-                        GTest::gtest GTest::gtest_main)
+                        sliderlab_cli GTest::gtest GTest::gtest_main)
   if(TARGET sliderlab_render)
     target_link_libraries(${stem} PRIVATE sliderlab_render)
     target_compile_definitions(${stem} PRIVATE SLIDERLAB_HAVE_RENDER=1)

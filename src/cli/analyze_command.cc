@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "cli/command_line.h"
-#include "cli/run_command.h"
+#include "cli/exit_codes.h"
 #include "control/analysis.h"
 #include "control/feedback_loop.h"
 #include "report/atomic_file.h"

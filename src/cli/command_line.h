@@ -1,6 +1,7 @@
 // `sliderlab COMMAND [FILE] [options] [--section.key=value ...]`: the command's own
 // options (no guessing of abbreviations), one positional file, and every other word kept
-// for the scenario parser, which rejects what it does not know.
+// for the scenario parser, which rejects what it does not know. A command that reads
+// only files (render) takes any number of them and no other words.
 #pragma once
 
 #include <boost/program_options.hpp>
@@ -17,14 +18,26 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What the words besides the command's options are.
+enum class Positionals {
+  file_and_scenario_keys,  // one FILE; every other word goes to the scenario parser
+  files_only,              // FILE...; any other word is an error
+};
+
 struct CommandLine {
   boost::program_options::variables_map options;
-  std::optional<std::string> file;
+  std::optional<std::string> file;  // the first FILE
+  std::vector<std::string> files;   // every FILE (files_only)
   std::vector<std::string> scenario_keys;
 };
 
-// Throws boost::program_options::error for a malformed value of the command's options.
+// Throws boost::program_options::error for a malformed value of the command's options
+// (and, with files_only, for an unknown option).
 CommandLine parse_command_line(const std::vector<std::string>& args,
-                               const boost::program_options::options_description& options);
+                               const boost::program_options::options_description& options,
+                               Positionals positionals = Positionals::file_and_scenario_keys);
+
+// "a,b,,c" → {"a", "b", "", "c"}: the values of a list option, empty ones kept.
+std::vector<std::string> split_list(const std::string& list, char separator = ',');
 
 }  // namespace sliderlab::cli

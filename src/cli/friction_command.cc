@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cli/command_line.h"
-#include "cli/run_command.h"
+#include "cli/exit_codes.h"
 #include "friction/curve.h"
 #include "report/plot.h"
 #include "report/process.h"

@@ -1,18 +1,39 @@
 // sliderlab: observer-based friction cancellation under transport delay, simulated.
+//
+// argv → [the command of that name, through the guarded entry] → exit code
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/analyze_command.h"
+#include "cli/compare_command.h"
 #include "cli/design_command.h"
+#include "cli/exit_codes.h"
 #include "cli/friction_command.h"
+#include "cli/guarded.h"
+#include "cli/keys_command.h"
+#include "cli/render_command.h"
 #include "cli/run_command.h"
-#ifdef SLIDERLAB_HAVE_RENDER
-#include "render/render.h"
-#endif
+#include "cli/sweep_command.h"
 
 namespace {
+
+using namespace sliderlab::cli;
+
+struct Command {
+  const char* name;
+  int (*main)(const std::vector<std::string>&);
+};
+
+constexpr Command kCommands[] = {
+    {"run", run_main},         {"compare", compare_main}, {"sweep", sweep_main},
+    {"keys", keys_main},       {"design", design_main},   {"friction", friction_main},
+    {"analyze", analyze_main},
+#ifdef SLIDERLAB_HAVE_RENDER
+    {"render", render_main},
+#endif
+};
 
 void print_help() {
   std::cout
@@ -34,7 +55,6 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace sliderlab::cli;
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     print_help();
@@ -42,16 +62,8 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
-  if (command == "run") return run_main(args);
-  if (command == "compare") return compare_main(args);
-  if (command == "sweep") return sweep_main(args);
-  if (command == "keys") return keys_main(args);
-  if (command == "design") return design_main(args);
-  if (command == "friction") return friction_main(args);
-  if (command == "analyze") return analyze_main(args);
-#ifdef SLIDERLAB_HAVE_RENDER
-  if (command == "render") return sliderlab::render::render_main(args);
-#endif
+  for (const Command& c : kCommands)
+    if (command == c.name) return run_guarded(c.name, c.main, args);
   std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";
   return kExitBadInput;
 }

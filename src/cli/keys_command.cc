@@ -1,0 +1,23 @@
+#include "cli/keys_command.h"
+
+#include <cstdio>
+
+#include "cli/command_line.h"
+#include "cli/exit_codes.h"
+#include "scenario/scenario.h"
+
+namespace sliderlab::cli {
+
+int keys_main(const std::vector<std::string>& args) {
+  // --help shows the same table: it is the description
+  if (!args.empty() && args[0] != "--help" && args[0] != "-h")
+    throw UsageError("unexpected argument '" + args[0] + "' (keys takes none)");
+  std::printf("%-34s %-12s %-10s %s\n", "key", "default", "unit", "meaning");
+  for (const auto& key : scenario::all_keys())
+    std::printf("%-34s %-12s %-10s %s\n", key.key.c_str(),
+                key.default_value.empty() ? "-" : key.default_value.c_str(),
+                key.unit.empty() ? "-" : key.unit.c_str(), key.meaning.c_str());
+  return kExitOk;
+}
+
+}  // namespace sliderlab::cli

@@ -1,0 +1,20 @@
+// `sliderlab render DIR [DIR ...] [--out DIR] [--width N] [--height N] [--fps F]
+//  [--speed S] [--start T] [--end T] [--no-png] [--no-video] [--help]`: recorded runs
+// replayed to PNG frames and an mp4 by the render library (render/render.h).
+//
+// Each DIR holds a trace.csv and becomes one lane, or is a compare folder whose cases
+// become the lanes. --out defaults to the first DIR + "/render". Lanes and options are
+// checked before anything is written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sliderlab::cli {
+
+// args are the words after "render"; returns 0. Throws UsageError for bad input (a
+// missing or malformed trace, a bad option) and std::runtime_error when rendering or
+// encoding fails, for the guarded entry to report.
+int render_main(const std::vector<std::string>& args);
+
+}  // namespace sliderlab::cli

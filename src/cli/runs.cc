@@ -1,0 +1,209 @@
+#include "cli/runs.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command_line.h"
+#include "cli/exit_codes.h"
+#include "report/atomic_file.h"
+#include "report/comparison.h"
+#include "report/plot.h"
+
+namespace sliderlab::cli {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+// the scenario's choices as this module reads them: the one place each one is compared
+bool is_position_control(const scenario::Scenario& s) {
+  return s.control_mode == "position";
+}
+bool is_open_loop(const scenario::Scenario& s) {
+  return s.controller_type == "open_loop";
+}
+std::string zero_speed_name(const scenario::Scenario& s) {
+  return s.zero_speed;
+}
+
+void print_usage(const RunsCommand& command, const po::options_description& options) {
+  std::cout << "usage: sliderlab " << command.name << " SCENARIO.ini [options]" << command.synopsis
+            << " [--section.key=value ...]\n\n"
+            << command.writes << "\n"
+            << "Any scenario key can be set as --section.key=value (see `sliderlab keys`).\n\n"
+            << options << "\nexit codes: 0 ok, 2 bad input, 3 diverged\n";
+}
+
+std::string seconds_or_dash(const std::optional<double>& t) {
+  if (!t) return "not settled";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f s", *t);
+  return buffer;
+}
+
+}  // namespace
+
+po::options_description runs_options(const RunsCommand& command) {
+  po::options_description d(command.name + " options");
+  const std::string out_default =
+      "output folder (default out/<scenario.name>" + command.folder_suffix + ")";
+  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(), out_default.c_str())(
+      "quiet,q", po::bool_switch(), "print nothing but errors");
+  if (command.shows_runs)
+    d.add_options()("render", po::bool_switch(),
+                    "render the run to PNG frames and an mp4 in OUT/render at the end")(
+        "render-width", po::value<int>()->default_value(1280), "frame width, px")(
+        "render-height", po::value<int>()->default_value(720), "frame height, px")(
+        "render-fps", po::value<double>()->default_value(30), "video frames per second")(
+        "render-speed", po::value<double>()->default_value(1),
+        "simulated seconds per video second")("no-plot", po::bool_switch(),
+                                              "skip the gnuplot figure");
+  return d;
+}
+
+std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
+                                     const po::options_description& options,
+                                     const std::vector<std::string>& args) {
+  CommandLine line = parse_command_line(args, options);
+  const po::variables_map& vm = line.options;
+  if (vm.count("help")) {
+    print_usage(command, options);
+    return std::nullopt;
+  }
+  ParsedRuns parsed;
+  RunsOptions& o = parsed.options;
+  o.scenario_keys = line.scenario_keys;
+  if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
+  o.scenario = *line.file;
+  if (vm.count("out")) o.out = vm["out"].as<std::string>();
+  o.quiet = vm["quiet"].as<bool>();
+  if (command.shows_runs) {
+    o.render = vm["render"].as<bool>();
+#ifdef SLIDERLAB_HAVE_RENDER
+    o.render_options.width = vm["render-width"].as<int>();
+    o.render_options.height = vm["render-height"].as<int>();
+    o.render_options.fps = vm["render-fps"].as<double>();
+    o.render_options.speed = vm["render-speed"].as<double>();
+#else
+    if (o.render) throw UsageError("command line: --render: built without rendering");
+#endif
+    o.plot = !vm["no-plot"].as<bool>();
+  }
+  parsed.values = std::move(line.options);
+  return parsed;
+}
+
+scenario::LoadOptions load_options(const RunsOptions& options) {
+  scenario::LoadOptions load;
+  load.command_line = options.scenario_keys;
+  return load;
+}
+
+fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
+                        const std::vector<Run>& runs) {
+  const scenario::Scenario& first = runs.front().scenario;
+  const fs::path out =
+      options.out.empty() ? fs::path("out") / (first.name + command.folder_suffix) : options.out;
+  // designs are checked while loading; building here catches the rest before any output
+  for (const Run& run : runs) scenario::build_simulation(run.scenario);
+#ifdef SLIDERLAB_HAVE_RENDER
+  if (options.render) {
+    // the render options, checked against a stand-in trace of the run's length
+    options.render_options.out_dir = out / "render";
+    report::Trace span;
+    span.rows.resize(2);
+    span.rows[1].t = first.duration - first.dt;
+    try {
+      render::validate_render({{first.name, span}}, options.render_options);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("command line: --render-*: ") + e.what());
+    }
+  }
+#endif
+  return out;
+}
+
+void simulate_all(std::vector<Run>& runs) {
+  for (Run& run : runs) {
+    sim::Simulation simulation(scenario::build_simulation(run.scenario));
+    run.result = simulation.run();
+    run.metrics = sim::measure(run.result, tracked_signal(run.scenario), run.scenario.delay);
+  }
+}
+
+void write_run(const Run& run, const fs::path& dir, bool plot) {
+  fs::create_directories(dir);
+  report::write_trace_csv(run.result.trace, dir / "trace.csv");
+  report::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
+  report::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
+  if (plot && report::plotting_available())
+    report::plot_cases(
+        {{run.name, dir / "trace.csv"}},
+        run.name.empty() ? run.scenario.name : run.scenario.name + " (" + run.name + ")",
+        tracked_signal(run.scenario), dir / "plot.png");
+}
+
+void print_summary(const Run& run, const fs::path& dir) {
+  const report::Metrics& m = run.metrics;
+  const scenario::Scenario& s = run.scenario;
+  const bool position = m.tracked == report::TrackedSignal::position;
+  std::printf("%s%s%s\n", s.name.c_str(), run.name.empty() ? "" : " / ", run.name.c_str());
+  if (!s.description.empty()) std::printf("  %s\n", s.description.c_str());
+  std::printf("  %s, %s friction (%s), observer %s, %.4g s at dt = %.4g s\n",
+              is_open_loop(s) ? "open-loop drive"
+              : position      ? "position control"
+                              : "velocity control",
+              s.friction_model.c_str(), zero_speed_name(s).c_str(),
+              s.observer_enabled ? "on" : "off", s.duration, s.dt);
+  std::printf("  IAE %.5g   ISE %.5g", m.iae, m.ise);
+  if (m.overshoot_pct)
+    std::printf("   settling (2 %%) %s   overshoot %.3g %%",
+                seconds_or_dash(m.settling_time_2pct).c_str(), *m.overshoot_pct);
+  std::printf("\n");
+  std::printf("  steady-state error %.3g %s (max %.3g in the last 10 %%)\n", m.steady_state_error,
+              position ? "m" : "m/s", m.max_tail_error);
+  if (m.diverged) std::printf("  DIVERGED: %s\n", m.divergence.c_str());
+  std::printf("  -> %s\n", dir.string().c_str());
+}
+
+std::string write_table(const fs::path& out, const std::string& stem,
+                        const std::vector<std::string>& label_columns,
+                        const std::vector<std::vector<std::string>>& labels,
+                        const std::vector<Run>& runs) {
+  fs::create_directories(out);
+  std::vector<report::CaseMetrics> table;
+  for (size_t i = 0; i < runs.size(); ++i) table.push_back({labels[i], runs[i].metrics});
+  report::write_file_atomically(out / (stem + ".csv"),
+                                report::comparison_csv(label_columns, table));
+  const std::string markdown =
+      report::comparison_markdown(runs.front().scenario.name, label_columns, table);
+  report::write_file_atomically(out / (stem + ".md"), markdown);
+  return markdown;
+}
+
+void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
+  if (!options.render) return;
+#ifdef SLIDERLAB_HAVE_RENDER
+  std::vector<render::Lane> lanes;
+  for (const Run& run : runs)
+    lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.result.trace});
+  const render::RenderResult result = render::render_lanes(lanes, options.render_options);
+  if (!options.quiet)
+    std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",
+                result.video.string().c_str());
+#else
+  (void)runs;
+#endif
+}
+
+int exit_code(const std::vector<Run>& runs) {
+  for (const Run& run : runs)
+    if (run.result.diverged) return kExitDiverged;
+  return kExitOk;
+}
+
+report::TrackedSignal tracked_signal(const scenario::Scenario& s) {
+  return is_position_control(s) ? report::TrackedSignal::position : report::TrackedSignal::velocity;
+}
+
+}  // namespace sliderlab::cli

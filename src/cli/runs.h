@@ -1,0 +1,105 @@
+// Simulations from a scenario to an output folder: what run, compare and sweep share.
+//
+//   SCENARIO.ini + --section.key=value + the command's own keys → Scenario per run
+//     → [build every loop, check the render options]  (bad input stops here, nothing written)
+//     → [simulate] → Run (trace, metrics)
+//     → DIR/trace.csv, metrics.json, scenario.ini (every key as used), plot.png
+//     → OUT/STEM.csv and OUT/STEM.md (one row per run), a summary, OUT/render (frames, mp4)
+//
+// A command describes itself with a RunsCommand and strings these steps together; the
+// scenario's choice fields are read here through one small function each.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/metrics.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+#ifdef SLIDERLAB_HAVE_RENDER
+#include "render/render.h"
+#endif
+
+namespace sliderlab::cli {
+
+// How a simulating command presents itself.
+struct RunsCommand {
+  std::string name;           // "run", "compare", "sweep"
+  std::string folder_suffix;  // the default output folder is out/<scenario.name><suffix>
+  std::string synopsis;       // usage words after [options], e.g. " --grid KEY=V1,V2,..."
+  std::string writes;         // --help: what the command runs and writes
+  bool shows_runs = true;     // has --render* and --no-plot
+};
+
+struct RunsOptions {
+  std::string scenario;                    // SCENARIO.ini
+  std::vector<std::string> scenario_keys;  // --section.key=value
+  std::filesystem::path out;               // empty: the command's default folder
+  bool quiet = false;
+  bool plot = true;     // gnuplot figures (with gnuplot on PATH)
+  bool render = false;  // frames and an mp4 in OUT/render
+#ifdef SLIDERLAB_HAVE_RENDER
+  render::RenderOptions render_options;  // out_dir set by prepare_output
+#endif
+};
+
+// --help, --out, --quiet and, for a command that shows its runs, --render* and --no-plot.
+// The command adds its own options after these.
+boost::program_options::options_description runs_options(const RunsCommand& command);
+
+struct ParsedRuns {
+  RunsOptions options;
+  boost::program_options::variables_map values;  // for the command's own options
+};
+
+// The shared options of args; nullopt once --help is printed. Throws UsageError or
+// boost::program_options::error.
+std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
+                                     const boost::program_options::options_description& options,
+                                     const std::vector<std::string>& args);
+
+// Load options carrying the command line's scenario keys; the command adds its overrides.
+scenario::LoadOptions load_options(const RunsOptions& options);
+
+struct Run {
+  std::string name;  // "" for a single run, else the case or grid point
+  scenario::Scenario scenario;
+  sim::RunResult result;
+  report::Metrics metrics;
+};
+
+// Builds every run's loop and checks the render options against the first run's length,
+// so bad input is reported before any output; returns the output folder (and points
+// the render options into it). Throws ScenarioError or UsageError.
+std::filesystem::path prepare_output(const RunsCommand& command, RunsOptions& options,
+                                     const std::vector<Run>& runs);
+
+// Simulates each run and measures it.
+void simulate_all(std::vector<Run>& runs);
+
+// DIR/trace.csv, metrics.json, scenario.ini and, with plot, plot.png.
+void write_run(const Run& run, const std::filesystem::path& dir, bool plot);
+
+// A few lines on the run: what it is, its metrics, where it went.
+void print_summary(const Run& run, const std::filesystem::path& dir);
+
+// OUT/STEM.csv and OUT/STEM.md: one row per run, labelled by labels[i] under the label
+// columns, titled by the first run's scenario. Returns the Markdown table.
+std::string write_table(const std::filesystem::path& out, const std::string& stem,
+                        const std::vector<std::string>& label_columns,
+                        const std::vector<std::vector<std::string>>& labels,
+                        const std::vector<Run>& runs);
+
+// The runs as lanes of one video in OUT/render, when --render asked for it.
+void render_runs(const std::vector<Run>& runs, const RunsOptions& options);
+
+// 3 when any run diverged, else 0.
+int exit_code(const std::vector<Run>& runs);
+
+// The signal the scenario's loop tracks: position in position mode, else velocity.
+report::TrackedSignal tracked_signal(const scenario::Scenario& s);
+
+}  // namespace sliderlab::cli
