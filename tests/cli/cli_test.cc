@@ -91,6 +91,11 @@ TEST_F(Cli, BadInputGivesOneLineNamingFileAndKeyExitTwoAndNoOutput) {
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // the line names the command it came from
+    const std::string command = c.args.substr(0, c.args.find(' '));
+    const std::string from =
+        command == "frobnicate" ? "sliderlab: " : "sliderlab " + command + ": ";
+    EXPECT_EQ(r.err.rfind(from, 0), 0u) << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
 }
