@@ -17,11 +17,9 @@ namespace {
 const RunsCommand kCompare{
     .name = "compare",
     .folder_suffix = "-compare",
-    .synopsis = "",
     .writes =
         "Runs the scenario once per case into OUT/<case>/ and writes OUT/comparison.csv "
         "and OUT/comparison.md.",
-    .shows_runs = true,
 };
 
 std::string joined(const std::vector<std::string>& names, const std::string& separator) {

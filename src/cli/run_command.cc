@@ -8,12 +8,9 @@ namespace {
 
 const RunsCommand kRun{
     .name = "run",
-    .folder_suffix = "",
-    .synopsis = "",
     .writes =
         "Runs the scenario headless; writes OUT/trace.csv, OUT/metrics.json, "
         "OUT/scenario.ini (every key as used) and OUT/plot.png.",
-    .shows_runs = true,
 };
 
 }  // namespace

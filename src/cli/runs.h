@@ -25,13 +25,13 @@
 
 namespace sliderlab::cli {
 
-// How a simulating command presents itself.
+// How a simulating command presents itself (the {} let a command's table omit a field).
 struct RunsCommand {
-  std::string name;           // "run", "compare", "sweep"
-  std::string folder_suffix;  // the default output folder is out/<scenario.name><suffix>
-  std::string synopsis;       // usage words after [options], e.g. " --grid KEY=V1,V2,..."
-  std::string writes;         // --help: what the command runs and writes
-  bool shows_runs = true;     // has --render* and --no-plot
+  std::string name;             // "run", "compare", "sweep"
+  std::string folder_suffix{};  // the default output folder: out/<scenario.name><suffix>
+  std::string synopsis{};       // usage words after [options], e.g. " --grid KEY=V1,V2,..."
+  std::string writes;           // --help: what the command runs and writes
+  bool shows_runs = true;       // has --render* and --no-plot
 };
 
 struct RunsOptions {
