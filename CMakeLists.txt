@@ -37,13 +37,19 @@ function(sliderlab_library name folder)
   target_link_libraries(${name} PRIVATE sliderlab_warnings PUBLIC ${ARGN})
 endfunction()
 
-sliderlab_library(sliderlab_control src/control Eigen3::Eigen)
+# util: number formatting, atomic files, child processes, the named registry; under everything
+find_package(Threads REQUIRED)
+sliderlab_library(sliderlab_util src/util Threads::Threads)
+sliderlab_library(sliderlab_control src/control sliderlab_util Eigen3::Eigen)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
-sliderlab_library(sliderlab_friction src/friction PkgConfig::MUPARSER)
-sliderlab_library(sliderlab_report src/report nlohmann_json::nlohmann_json)
-sliderlab_library(sliderlab_sim src/sim sliderlab_control sliderlab_friction sliderlab_report
-                  PkgConfig::BULLET)
-sliderlab_library(sliderlab_scenario src/scenario sliderlab_sim Boost::program_options)
+sliderlab_library(sliderlab_friction src/friction sliderlab_util PkgConfig::MUPARSER)
+# report writes what friction computes (its curves) as CSV
+sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction
+                  nlohmann_json::nlohmann_json)
+sliderlab_library(sliderlab_sim src/sim sliderlab_util sliderlab_control sliderlab_friction
+                  sliderlab_report PkgConfig::BULLET)
+sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim
+                  Boost::program_options)
 
 if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)

@@ -35,7 +35,7 @@ sliderlab::report::Trace bench_trace(double duration, double gain, double fricti
 }
 
 void BM_render(benchmark::State& state, bool png, bool video) {
-  if (video && !sliderlab::render::find_on_path("ffmpeg")) {
+  if (video && !sliderlab::util::find_program("ffmpeg")) {
     state.SkipWithError("ffmpeg is not on PATH");
     return;
   }

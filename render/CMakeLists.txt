@@ -10,6 +10,6 @@ add_library(sliderlab_render STATIC ${render_sources})
 target_include_directories(sliderlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 # never add -lGL here: linked together with OSMesa it renders nothing
 target_link_libraries(sliderlab_render
-  PUBLIC sliderlab_report
+  PUBLIC sliderlab_util sliderlab_report
   PRIVATE sliderlab_warnings PkgConfig::OSMESA PkgConfig::STB PNG::PNG Boost::program_options
           Threads::Threads)

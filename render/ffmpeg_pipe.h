@@ -1,5 +1,9 @@
 // An H.264 encoder in a child process: raw RGB frames are written to ffmpeg's stdin.
-// ffmpeg is started from an argument vector (posix_spawn), never through a shell.
+//
+//   frame (width x height x 3 bytes, top row first) -> [util::ChildProcess ffmpeg] -> mp4
+//
+// ffmpeg is started from an argument vector (posix_spawn), never through a shell; its
+// diagnostics go to a log file whose first line explains a failure.
 #pragma once
 
 #include <cstdint>
@@ -7,21 +11,20 @@
 #include <optional>
 #include <string>
 
-namespace sliderlab::render {
+#include "util/child_process.h"
 
-// Full path of an executable found on PATH, if any.
-std::optional<std::filesystem::path> find_on_path(const char* program);
+namespace sliderlab::render {
 
 class FfmpegPipe {
  public:
-  // Starts ffmpeg writing an mp4 (H.264 with the given x264 preset, yuv420p) to `output`
-  // from frames of width x height at fps. Its diagnostics go to `log`. Throws
-  // std::runtime_error if it cannot start.
+  // Starts ffmpeg (a path, or a name looked up on PATH) writing an mp4 (H.264 with the
+  // given x264 preset, yuv420p) to `output` from frames of width x height px at fps
+  // frames/s. Its diagnostics go to `log`. Throws std::runtime_error if it cannot start.
   FfmpegPipe(const std::filesystem::path& ffmpeg, const std::filesystem::path& output,
              const std::filesystem::path& log, int width, int height, double fps,
              const std::string& preset);
-  // Without finish(), stops ffmpeg and waits for it (the caller removes the output).
-  ~FfmpegPipe();
+  // Without finish(), ffmpeg is stopped and reaped (the caller removes the output).
+  ~FfmpegPipe() = default;
   FfmpegPipe(const FfmpegPipe&) = delete;
   FfmpegPipe& operator=(const FfmpegPipe&) = delete;
 
@@ -31,12 +34,9 @@ class FfmpegPipe {
   void finish();
 
  private:
-  [[noreturn]] void fail(const std::string& what);
-
   std::filesystem::path log_;
   size_t frame_bytes_;
-  int input_ = -1;  // write end of ffmpeg's stdin
-  int pid_ = -1;
+  std::optional<util::ChildProcess> ffmpeg_;  // empty once finished or failed
 };
 
 }  // namespace sliderlab::render

@@ -131,7 +131,7 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
   RenderResult result;
   std::optional<fs::path> ffmpeg;
   if (options.video) {
-    ffmpeg = find_on_path("ffmpeg");
+    ffmpeg = util::find_program("ffmpeg");
     result.ffmpeg_missing = !ffmpeg;
   }
 

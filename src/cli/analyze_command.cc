@@ -14,11 +14,10 @@
 #include "cli/run_command.h"
 #include "control/analysis.h"
 #include "control/feedback_loop.h"
-#include "report/atomic_file.h"
 #include "report/plot.h"
-#include "report/process.h"
 #include "scenario/loop_models.h"
 #include "scenario/scenario.h"
+#include "util/atomic_file.h"
 
 namespace sliderlab::cli {
 
@@ -334,7 +333,7 @@ int analyze_main(const std::vector<std::string>& args) {
     std::vector<std::pair<std::string, fs::path>> curves;
     for (const LoopReport& r : reports) {
       const fs::path csv = dir / ("nyquist_" + r.analysis.model.name + ".csv");
-      report::write_file_atomically(csv, nyquist_csv(r.analysis));
+      util::write_file_atomically(csv, nyquist_csv(r.analysis));
       curves.emplace_back(r.analysis.model.name, csv);
       // the actuator loop of a cascade sets the velocity gain's critical value: keep its curve
       if (r.gain_loop && r.gain_loop->name == "actuator") {
@@ -342,12 +341,12 @@ int analyze_main(const std::vector<std::string>& args) {
         actuator.model = *r.gain_loop;
         const control::QuasiRational L = r.gain_loop->loop();
         actuator.nyquist = control::nyquist_curve(L, 1e-3, control::frequency_range(L).omega_max);
-        report::write_file_atomically(dir / "nyquist_actuator.csv", nyquist_csv(actuator));
+        util::write_file_atomically(dir / "nyquist_actuator.csv", nyquist_csv(actuator));
         curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
       }
     }
-    report::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
-    if (options.plot && report::program_on_path("gnuplot"))
+    util::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
+    if (options.plot && report::plotting_available())
       plot_nyquist(curves, "Nyquist: " + s.name, dir / "nyquist.png");
   } catch (const std::exception& e) {
     std::cerr << "sliderlab analyze: " << dir.string() << ": " << e.what() << "\n";

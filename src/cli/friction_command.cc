@@ -9,7 +9,6 @@
 #include "cli/run_command.h"
 #include "friction/curve.h"
 #include "report/plot.h"
-#include "report/process.h"
 #include "scenario/scenario.h"
 
 namespace sliderlab::cli {

@@ -7,11 +7,11 @@
 #include <map>
 
 #include "cli/command_line.h"
-#include "report/atomic_file.h"
 #include "report/comparison.h"
 #include "report/metrics.h"
 #include "report/plot.h"
 #include "scenario/scenario.h"
+#include "util/atomic_file.h"
 #ifdef SLIDERLAB_HAVE_RENDER
 #include "render/render.h"
 #endif
@@ -214,8 +214,8 @@ CaseRun simulate(const std::string& name, scenario::Scenario s) {
 void write_case(const CaseRun& run, const fs::path& dir, bool plot) {
   fs::create_directories(dir);
   report::write_trace_csv(run.result.trace, dir / "trace.csv");
-  report::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
-  report::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
+  util::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
+  util::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
   if (plot && report::plotting_available())
     report::plot_cases(
         {{run.name, dir / "trace.csv"}},
@@ -370,9 +370,9 @@ int execute(const std::vector<std::string>& args, Mode mode) {
         table.push_back({mode == Mode::sweep ? points[i] : std::vector<std::string>{runs[i].name},
                          runs[i].metrics});
       const std::string stem = mode == Mode::sweep ? "sweep" : "comparison";
-      report::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(columns, table));
+      util::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(columns, table));
       const std::string markdown = report::comparison_markdown(first.name, columns, table);
-      report::write_file_atomically(out / (stem + ".md"), markdown);
+      util::write_file_atomically(out / (stem + ".md"), markdown);
       if (mode == Mode::compare && options.plot && report::plotting_available()) {
         std::vector<report::PlotCase> plots;
         for (const CaseRun& run : runs) plots.push_back({run.name, out / run.name / "trace.csv"});

@@ -3,10 +3,12 @@
 #include <charconv>
 #include <cstdio>
 
-#include "report/decimal.h"
+#include "util/decimal.h"
 
 namespace sliderlab::report {
 namespace {
+
+using util::shortest_decimal;
 
 std::string readable(double x) {
   char buffer[32];

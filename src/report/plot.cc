@@ -3,11 +3,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "report/process.h"
+#include "util/atomic_file.h"
+#include "util/child_process.h"
 
 namespace sliderlab::report {
+
 bool plotting_available() {
-  return program_on_path("gnuplot");
+  return util::find_program("gnuplot").has_value();
 }
 
 std::string gnuplot_quote(const std::string& text) {
@@ -18,20 +20,21 @@ std::string gnuplot_quote(const std::string& text) {
 
 void gnuplot_png(const std::filesystem::path& png, int width, int height,
                  const std::string& commands) {
-  const std::filesystem::path partial =
-      png.parent_path() / ("." + png.filename().string() + ".partial");
+  // gnuplot writes the temporary itself; it becomes png only once gnuplot has succeeded
+  util::StagedPath staged(png);
   std::ostringstream g;
   g << "set terminal pngcairo noenhanced size " << width << "," << height
-    << " font 'DejaVu Sans,10'\nset output " << gnuplot_quote(partial.string()) << "\n"
+    << " font 'DejaVu Sans,10'\nset output " << gnuplot_quote(staged.temporary().string()) << "\n"
     << commands;
-  const int status = run_program({"gnuplot"}, g.str());
-  if (status != 0) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
+  const std::string script = g.str();
+  util::ChildProcess gnuplot({"gnuplot"}, {.stdout_path = "/dev/null", .stderr_path = "/dev/null"});
+  // a gnuplot that stops reading early fails with its own exit status, reported below
+  (void)gnuplot.write(script.data(), script.size());
+  const int status = gnuplot.wait();
+  if (status != 0)
     throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
                              ")");
-  }
-  std::filesystem::rename(partial, png);
+  staged.commit();
 }
 
 void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,

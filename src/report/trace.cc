@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "report/atomic_file.h"
+#include "util/atomic_file.h"
+#include "util/decimal.h"
 
 namespace sliderlab::report {
 namespace {
@@ -34,7 +35,7 @@ std::vector<std::string_view> split(std::string_view line) {
 }  // namespace
 
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
-  AtomicFile file(path);
+  util::AtomicFile file(path);
   std::string text;
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
     if (i) text += ',';
@@ -42,12 +43,10 @@ void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
   }
   text += '\n';
   const auto fields = row_fields();
-  char buffer[32];
   for (const TraceRow& row : trace.rows) {
     for (size_t i = 0; i < fields.size(); ++i) {
       if (i) text += ',';
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, row.*fields[i]);
-      text.append(buffer, result.ptr);
+      util::append_shortest_decimal(text, row.*fields[i]);
     }
     text += '\n';
   }

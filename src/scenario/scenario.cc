@@ -16,8 +16,8 @@
 #include "control/observer_function.h"
 #include "control/smith_position.h"
 #include "control/smith_velocity.h"
-#include "report/decimal.h"
 #include "scenario/loop_models.h"
+#include "util/decimal.h"
 
 namespace sliderlab::scenario {
 namespace po = boost::program_options;
@@ -91,7 +91,7 @@ struct Codec<double> {
   static double parse(const std::string& t, const std::string& k, const Sources& s) {
     return parse_number(t, k, s);
   }
-  static std::string show(double x) { return report::shortest_decimal(x); }
+  static std::string show(double x) { return util::shortest_decimal(x); }
 };
 template <>
 struct Codec<std::optional<double>> {
@@ -100,7 +100,7 @@ struct Codec<std::optional<double>> {
     return parse_number(t, k, s);
   }
   static std::string show(const std::optional<double>& x) {
-    return x ? report::shortest_decimal(*x) : std::string();
+    return x ? util::shortest_decimal(*x) : std::string();
   }
 };
 template <>
@@ -379,8 +379,8 @@ int whole_ticks(double seconds, double dt, const Sources& sources, const std::st
   const double rounded = std::round(ticks);
   if (std::abs(ticks - rounded) > 1e-9 * std::max(1.0, ticks))
     fail(sources, key,
-         report::shortest_decimal(seconds) +
-             " s is not a whole number of ticks of dt = " + report::shortest_decimal(dt) + " s");
+         util::shortest_decimal(seconds) +
+             " s is not a whole number of ticks of dt = " + util::shortest_decimal(dt) + " s");
   return static_cast<int>(rounded);
 }
 
@@ -433,9 +433,9 @@ void validate(Scenario& s, const Sources& src) {
   require(s.duration / s.dt <= 1e7, src, "scenario.duration",
           "more than 1e7 ticks of dt; shorten the run or raise dt");
   require(s.mass > 0, src, "plant.mass",
-          "must be > 0 (got " + report::shortest_decimal(s.mass) + ")");
+          "must be > 0 (got " + util::shortest_decimal(s.mass) + ")");
   require(s.delay >= 0, src, "plant.delay",
-          "must be >= 0 (got " + report::shortest_decimal(s.delay) + ")");
+          "must be >= 0 (got " + util::shortest_decimal(s.delay) + ")");
   whole_ticks(s.delay, s.dt, src, "plant.delay");
   if (s.model_mass) require(*s.model_mass > 0, src, "controller.model_mass", "must be > 0");
   if (s.model_delay) {
@@ -543,7 +543,7 @@ std::string resolved_ini(const Scenario& s) {
         const auto it = s.friction_parameters.find(spec.key);
         emit("friction." + spec.key, it != s.friction_parameters.end()
                                          ? it->second
-                                         : report::shortest_decimal(spec.default_value));
+                                         : util::shortest_decimal(spec.default_value));
       }
     }
   }
@@ -607,7 +607,7 @@ std::vector<KeyInfo> all_keys() {
         for (const auto& model : friction::all_models())
           for (const auto& p : model.parameters)
             if ("friction." + p.key == key) used_by += (used_by.empty() ? "" : ", ") + model.name;
-        keys.push_back({key, report::shortest_decimal(spec.default_value), spec.unit,
+        keys.push_back({key, util::shortest_decimal(spec.default_value), spec.unit,
                         spec.meaning + " (" + used_by + "); a number or an expression in t"});
       }
     }
@@ -640,7 +640,7 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
     const auto given = s.friction_parameters.find(spec.key);
     const std::string text = given != s.friction_parameters.end()
                                  ? given->second
-                                 : report::shortest_decimal(spec.default_value);
+                                 : util::shortest_decimal(spec.default_value);
     const bool force_like = spec.unit.find('N') != std::string::npos;
     if (normal_load == 1.0 || !force_like) {
       values.set(spec.key, friction::Coefficient::parse(text));
@@ -650,7 +650,7 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
     values.set(spec.key, c.is_constant()
                              ? friction::Coefficient(c(0.0) * normal_load)
                              : friction::Coefficient::parse("(" + text + ")*" +
-                                                            report::shortest_decimal(normal_load)));
+                                                            util::shortest_decimal(normal_load)));
   }
   return friction::make_model(model, values, mode);
 }

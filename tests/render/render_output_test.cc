@@ -98,7 +98,7 @@ std::vector<std::string> with_small(std::vector<std::string> args) {
 }
 
 TEST(RenderOutput, CompareDirBecomesThreeLanesOfPngsAndAnMp4) {
-  if (!find_on_path("ffmpeg") || !find_on_path("ffprobe")) GTEST_SKIP() << "no ffmpeg";
+  if (!util::find_program("ffmpeg") || !util::find_program("ffprobe")) GTEST_SKIP() << "no ffmpeg";
   ScratchDir scratch;
   const fs::path compare = write_compare_dir(scratch.path() / "compare", three_lanes());
   const Cli cli = render_cli(with_small({compare.string()}));
@@ -283,7 +283,7 @@ TEST(RenderOutput, WithoutFfmpegWritesPngsOnly) {
 }
 
 TEST(RenderOutput, VideoOnly) {
-  if (!find_on_path("ffmpeg") || !find_on_path("ffprobe")) GTEST_SKIP() << "no ffmpeg";
+  if (!util::find_program("ffmpeg") || !util::find_program("ffprobe")) GTEST_SKIP() << "no ffmpeg";
   ScratchDir scratch;
   RenderOptions options;
   options.width = 320;
