@@ -2,13 +2,15 @@
 //
 // Stable error dynamics need g'(v) sgn(v) >= 0: g' lies in the first and third quadrants.
 // A function is one file defining `ObserverFunctionInfo <name>_observer_function()` plus
-// its name in the SLIDERLAB_OBSERVER_FUNCTIONS list of observer_function.cc.
+// one line naming it in the SLIDERLAB_OBSERVER_FUNCTIONS list of observer_function.cc.
 #pragma once
 
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "util/named_registry.h"
 
 namespace sliderlab::control {
 
@@ -32,6 +34,8 @@ struct ObserverFunctionInfo {
   std::function<std::unique_ptr<ObserverFunction>(const ObserverFunctionParameters&)> make;
 };
 
+// every function in registration order; the three below read it
+const util::NamedRegistry<ObserverFunctionInfo>& observer_functions();
 const std::vector<ObserverFunctionInfo>& all_observer_functions();
 const ObserverFunctionInfo* find_observer_function(const std::string& name);
 std::string observer_function_names();

@@ -6,21 +6,19 @@
 
 namespace sliderlab::friction {
 
-// One line per model: its file defines <name>_model_info().
+// One registration line per model: its file defines ModelInfo <name>_model_info().
 #define SLIDERLAB_FRICTION_MODELS(X) \
-  X(none)                            \
-  X(coulomb)                         \
-  X(coulomb_viscous)                 \
-  X(stiction)                        \
-  X(stribeck)                        \
-  X(thesis)                          \
-  X(dahl)                            \
-  X(dahl_general)                    \
-  X(lugre)
+  X(none_model_info)                 \
+  X(coulomb_model_info)              \
+  X(coulomb_viscous_model_info)      \
+  X(stiction_model_info)             \
+  X(stribeck_model_info)             \
+  X(thesis_model_info)               \
+  X(dahl_model_info)                 \
+  X(dahl_general_model_info)         \
+  X(lugre_model_info)
 
-#define SLIDERLAB_DECLARE(name) ModelInfo name##_model_info();
-SLIDERLAB_FRICTION_MODELS(SLIDERLAB_DECLARE)
-#undef SLIDERLAB_DECLARE
+SLIDERLAB_NAMED_REGISTRY(ModelInfo, SLIDERLAB_FRICTION_MODELS, models)
 
 ParameterSpec shared_parameter(const std::string& key) {
   // defaults follow the thesis rig (4.1): b1 = 5, b1 + b2 = 6, b3 = 1, lambda = 1
@@ -60,22 +58,13 @@ void check_parameter(const ParameterSpec& spec, const Coefficient& value, double
 }
 
 const std::vector<ModelInfo>& all_models() {
-#define SLIDERLAB_ENTRY(name) name##_model_info(),
-  static const std::vector<ModelInfo> models = {SLIDERLAB_FRICTION_MODELS(SLIDERLAB_ENTRY)};
-#undef SLIDERLAB_ENTRY
-  return models;
+  return models().entries();
 }
-
 const ModelInfo* find_model(const std::string& name) {
-  for (const ModelInfo& info : all_models())
-    if (info.name == name) return &info;
-  return nullptr;
+  return models().find(name);
 }
-
 std::string model_names() {
-  std::string names;
-  for (const ModelInfo& info : all_models()) names += (names.empty() ? "" : " | ") + info.name;
-  return names;
+  return models().names();
 }
 
 std::unique_ptr<FrictionModel> make_model(const ModelInfo& info, ParameterValues values,

@@ -1,7 +1,7 @@
 // Friction models by name, each with its parameters (key, default, unit, meaning).
 //
-// A model is one file defining `ModelInfo <name>_model_info()` plus its name in the
-// SLIDERLAB_FRICTION_MODELS list of registry.cc.
+// A model is one file defining `ModelInfo <name>_model_info()` plus one line naming it in
+// the SLIDERLAB_FRICTION_MODELS list of registry.cc.
 #pragma once
 
 #include <functional>
@@ -13,6 +13,7 @@
 
 #include "friction/coefficient.h"
 #include "friction/friction_model.h"
+#include "util/named_registry.h"
 
 namespace sliderlab::friction {
 
@@ -54,9 +55,11 @@ ParameterSpec shared_parameter(const std::string& key);
 // evenly spread beyond that), and every sample must be finite and >= spec.minimum.
 void check_parameter(const ParameterSpec& spec, const Coefficient& value, double t_end, double dt);
 
+// every model in registration order; the three below read it
+const util::NamedRegistry<ModelInfo>& models();
 const std::vector<ModelInfo>& all_models();
 const ModelInfo* find_model(const std::string& name);  // nullptr when unknown
-std::string model_names();                             // "coulomb | thesis | ..."
+std::string model_names();                             // "none | coulomb | ..."
 
 // Fills defaults for missing keys and builds the model; the caller has validated keys.
 std::unique_ptr<FrictionModel> make_model(const ModelInfo& info, ParameterValues values,

@@ -30,6 +30,15 @@ TEST(Registry, ListsEveryModelOnce) {
   EXPECT_NE(model_names().find("lugre"), std::string::npos);
 }
 
+TEST(Registry, HelpListsModelsInRegistrationOrder) {
+  // simplest first, as the help text and the thesis introduce them
+  EXPECT_EQ(model_names(),
+            "none | coulomb | coulomb_viscous | stiction | stribeck | thesis | dahl | "
+            "dahl_general | lugre");
+  EXPECT_EQ(&models().entries(), &all_models());
+  EXPECT_EQ(models().find("thesis"), find_model("thesis"));
+}
+
 TEST(Registry, SharedKeysMeanTheSameEverywhere) {
   std::map<std::string, ParameterSpec> seen;
   for (const ModelInfo& info : all_models())
