@@ -8,6 +8,7 @@
 #include "cli/command_line.h"
 #include "cli/run_command.h"
 #include "friction/curve.h"
+#include "report/curve_csv.h"
 #include "report/plot.h"
 #include "scenario/scenario.h"
 
@@ -83,13 +84,11 @@ int friction_main(const std::vector<std::string>& args) {
     friction::CurveOptions curve_options;
     curve_options.v_max = o.v_max;
     curve_options.points = o.points;
-    friction::write_curve_csv((out / "curve.csv").string(),
-                              friction::steady_state_curve(*model, curve_options));
+    report::write_curve_csv(out / "curve.csv", friction::steady_state_curve(*model, curve_options));
     const bool dynamic =
         !friction::find_model(rig.friction_model)->static_law && rig.friction_model != "none";
     if (dynamic)
-      friction::write_hysteresis_csv((out / "hysteresis.csv").string(),
-                                     friction::presliding_hysteresis(*model));
+      report::write_hysteresis_csv(out / "hysteresis.csv", friction::presliding_hysteresis(*model));
     if (o.plot && report::plotting_available())
       plot_friction(out, rig.friction_model + " friction of " + fs::path(o.rig).filename().string(),
                     dynamic);

@@ -1,13 +1,11 @@
 #include "friction/curve.h"
 
-#include <array>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "util/decimal.h"
 
 namespace sliderlab::friction {
 namespace {
@@ -18,37 +16,6 @@ constexpr int kSettleTicks = 3;
 constexpr int kMaxSettleTicks = 400;
 constexpr double kFirstTick = 1e-3;    // s
 constexpr double kLongestTick = 1e15;  // s; covers v down to ~1e-20 m/s at sigma0 ~ 1e6
-
-std::string number(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
-
-// writes next to the target and renames, so a reader never sees a half-written file
-void write_atomically(const std::string& path, const std::string& contents) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".partial");
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot open for writing");
-    out << contents;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error(path + ": " + error.message());
-  }
-}
 
 }  // namespace
 
@@ -70,7 +37,7 @@ double steady_state_force(FrictionModel& model, double v, double t) {
     if (calm == kSettleTicks) return f;
     previous = f;
   }
-  throw std::runtime_error("friction at v = " + number(v) + " m/s did not settle");
+  throw std::runtime_error("friction at v = " + util::shortest_decimal(v) + " m/s did not settle");
 }
 
 std::vector<CurvePoint> steady_state_curve(FrictionModel& model, const CurveOptions& options) {
@@ -116,18 +83,6 @@ std::vector<HysteresisPoint> presliding_hysteresis(FrictionModel& model,
     x = x_next;
   }
   return loop;
-}
-
-void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve) {
-  std::string text = "v,F\n";
-  for (const CurvePoint& p : curve) text += number(p.v) + "," + number(p.force) + "\n";
-  write_atomically(path, text);
-}
-
-void write_hysteresis_csv(const std::string& path, const std::vector<HysteresisPoint>& loop) {
-  std::string text = "x,F\n";
-  for (const HysteresisPoint& p : loop) text += number(p.x) + "," + number(p.force) + "\n";
-  write_atomically(path, text);
 }
 
 }  // namespace sliderlab::friction

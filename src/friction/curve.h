@@ -4,9 +4,9 @@
 //   pre-sliding loop     x(t) = A sin(w t), A below the sliding range -> (x, F)
 //
 // Both drive the model kinematically (FrictionInput::mass = infinity), through force().
+// They compute points only; report/curve_csv.h writes them as files.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "friction/friction_model.h"
@@ -52,11 +52,5 @@ struct HysteresisOptions {
 // regime, or options are out of range.
 std::vector<HysteresisPoint> presliding_hysteresis(FrictionModel& model,
                                                    const HysteresisOptions& options = {});
-
-// CSV with header "v,F" (m/s, N), numbers in shortest round-trip form, written to a
-// temporary file and renamed into place. Throws std::runtime_error on failure.
-void write_curve_csv(const std::string& path, const std::vector<CurvePoint>& curve);
-// CSV with header "x,F" (m, N), same conventions.
-void write_hysteresis_csv(const std::string& path, const std::vector<HysteresisPoint>& loop);
 
 }  // namespace sliderlab::friction

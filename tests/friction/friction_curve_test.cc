@@ -1,11 +1,7 @@
-// Friction curves: the steady-state sweep (Fig. 2.1), the pre-sliding loop, their CSVs.
+// Friction curves: the steady-state sweep (Fig. 2.1) and the pre-sliding loop.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -128,29 +124,6 @@ TEST(Hysteresis, NeedsAPreslidingRegimeOrAnAmplitude) {
   options.amplitude = 1e-3;
   options.cycles = 1;
   EXPECT_EQ(presliding_hysteresis(*model, options).size(), 1000u);
-}
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-TEST(CurveCsv, WritesHeadersAndRoundTripNumbers) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("sliderlab_curve_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  write_curve_csv((dir / "curve.csv").string(), {{-0.1, -5.5}, {0.1, 1.0 / 3.0}});
-  EXPECT_EQ(read(dir / "curve.csv"), "v,F\n-0.1,-5.5\n0.1,0.3333333333333333\n");
-  write_hysteresis_csv((dir / "hysteresis.csv").string(), {{1e-6, 2.5}});
-  EXPECT_EQ(read(dir / "hysteresis.csv"), "x,F\n1e-06,2.5\n");
-  // nothing left behind but the two files
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 2);
-  EXPECT_THROW(write_curve_csv((dir / "missing" / "curve.csv").string(), {}), std::runtime_error);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
