@@ -2,18 +2,30 @@
 
 #include <muParser.h>
 
-#include <array>
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <system_error>
+#include <unordered_map>
+
+#include "util/decimal.h"
 
 namespace sliderlab::friction {
 
-// A parser bound to its own t. Parsers store the address of every variable in their
-// bytecode, so an Expression is never copied: a copy compiles the text anew.
-struct Coefficient::Expression {
+struct Coefficient::Program {
+  std::string text;
+  std::uint64_t id = 0;  // never reused, unlike an address
+};
+
+namespace {
+
+// A parser bound to its own t (s). Parsers store the address of every variable in their
+// bytecode, so an Expression stays where it was made, on the heap.
+struct Expression {
   explicit Expression(const std::string& text) {
     parser.DefineVar("t", &t);
     // muparser 2.3.3 ships _pi as 3.141592653589
@@ -24,12 +36,45 @@ struct Coefficient::Expression {
   mu::Parser parser;
 };
 
-namespace {
+// The calling thread's compiled expressions, by program id. Entries whose coefficient is
+// gone are dropped whenever the table has doubled since the last sweep.
+class ThreadExpressions {
+ public:
+  Expression& of(const std::shared_ptr<const Coefficient::Program>& program) {
+    const auto found = entries_.find(program->id);
+    if (found != entries_.end()) return *found->second.expression;
+    return adopt(program, std::make_unique<Expression>(program->text));
+  }
 
-std::string shortest(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
+  Expression& adopt(const std::shared_ptr<const Coefficient::Program>& program,
+                    std::unique_ptr<Expression> expression) {
+    if (entries_.size() >= sweep_at_) {
+      std::erase_if(entries_, [](const auto& entry) { return entry.second.owner.expired(); });
+      sweep_at_ = std::max(kFirstSweep, 2 * entries_.size());
+    }
+    Entry& entry = entries_[program->id];
+    entry = {program, std::move(expression)};
+    return *entry.expression;
+  }
+
+ private:
+  static constexpr std::size_t kFirstSweep = 64;
+  struct Entry {
+    std::weak_ptr<const Coefficient::Program> owner;
+    std::unique_ptr<Expression> expression;
+  };
+  std::unordered_map<std::uint64_t, Entry> entries_;
+  std::size_t sweep_at_ = kFirstSweep;
+};
+
+ThreadExpressions& thread_expressions() {
+  thread_local ThreadExpressions expressions;
+  return expressions;
+}
+
+std::shared_ptr<const Coefficient::Program> new_program(const std::string& text) {
+  static std::atomic<std::uint64_t> next_id{1};
+  return std::make_shared<const Coefficient::Program>(Coefficient::Program{text, next_id++});
 }
 
 // '=', '+=', '*=', ... would write to t; comparisons (==, !=, <=, >=) are fine
@@ -53,26 +98,15 @@ bool is_blank(const std::string& text) {
 
 }  // namespace
 
-Coefficient::Coefficient(double constant) : constant_(constant), text_(shortest(constant)) {}
-
-Coefficient::Coefficient(const Coefficient& other)
-    : constant_(other.constant_),
-      expression_(other.expression_ ? std::make_unique<Expression>(other.text_) : nullptr),
-      text_(other.text_) {}
-
-Coefficient& Coefficient::operator=(const Coefficient& other) {
-  if (this != &other) *this = Coefficient(other);
-  return *this;
-}
+Coefficient::Coefficient(double constant)
+    : constant_(constant), text_(util::shortest_decimal(constant)) {}
 
 Coefficient::Coefficient() : Coefficient(0.0) {}
-Coefficient::Coefficient(Coefficient&& other) noexcept = default;
-Coefficient& Coefficient::operator=(Coefficient&& other) noexcept = default;
-Coefficient::~Coefficient() = default;
 
 double Coefficient::evaluate(double t) const {
-  expression_->t = t;
-  return expression_->parser.Eval();
+  Expression& expression = thread_expressions().of(program_);
+  expression.t = t;
+  return expression.parser.Eval();
 }
 
 Coefficient Coefficient::parse(const std::string& text) {
@@ -119,7 +153,9 @@ Coefficient Coefficient::parse(const std::string& text) {
     c.constant_ = value;
     return c;
   }
-  c.expression_ = std::move(expression);
+  // the parser compiled for checking serves this thread's evaluations
+  c.program_ = new_program(text);
+  thread_expressions().adopt(c.program_, std::move(expression));
   return c;
 }
 

@@ -11,33 +11,32 @@ namespace sliderlab::friction {
 //
 // Expressions know the variable t (s) only, plus muparser's functions (sin, cos, exp, abs,
 // min, max, ...), constants (_pi, _e) and operators (+ - * / ^, comparisons, ?:).
-// Evaluating costs a few tens of ns. Every instance owns its own compiled expression, so
-// copies can be evaluated on different threads at once; one instance must not be.
+// Evaluating costs a few tens of ns. A coefficient never changes once made: evaluation
+// runs the expression in a parser the calling thread owns (compiled on its first use
+// there), so one instance, const or not, can be evaluated on several threads at once, and
+// copies share the text instead of compiling it again.
 class Coefficient {
  public:
   Coefficient();                 // the constant 0
   Coefficient(double constant);  // NOLINT(google-explicit-constructor): a number is a coefficient
-  Coefficient(const Coefficient& other);
-  Coefficient& operator=(const Coefficient& other);
-  Coefficient(Coefficient&& other) noexcept;
-  Coefficient& operator=(Coefficient&& other) noexcept;
-  ~Coefficient();
 
   // A number, or an expression in t. An expression without t is folded into a constant.
   // Throws std::invalid_argument with a short reason (syntax error, unknown variable or
   // function, assignment, several results, a non-finite constant).
   static Coefficient parse(const std::string& text);
 
-  double operator()(double t) const { return expression_ ? evaluate(t) : constant_; }
-  bool is_constant() const { return !expression_; }
+  // c(t) at time t (s); reads the coefficient, writes only the calling thread's parser
+  double operator()(double t) const { return program_ ? evaluate(t) : constant_; }
+  bool is_constant() const { return !program_; }
   const std::string& text() const { return text_; }
 
+  struct Program;  // an expression's text and identity, shared by copies
+
  private:
-  struct Expression;
   double evaluate(double t) const;
 
   double constant_ = 0;
-  std::unique_ptr<Expression> expression_;  // on the heap: the parser holds &t inside it
+  std::shared_ptr<const Program> program_;  // null for a constant
   std::string text_;
 };
 

@@ -1,4 +1,5 @@
-// Coefficients: constants, expressions of t (section 4.9), errors, copies and threads.
+// Coefficients: constants, expressions of t (section 4.9), errors, copies and threads;
+// evaluation is const (it reads the coefficient only), so threads may share one instance.
 #include "friction/coefficient.h"
 
 #include <gtest/gtest.h>
@@ -78,7 +79,7 @@ TEST(Coefficient, ParseErrorsSayWhy) {
 
 TEST(Coefficient, CopiesAreIndependent) {
   Coefficient a = Coefficient::parse("1 + 2*t");
-  Coefficient b = a;  // must compile its own parser bound to its own t
+  Coefficient b = a;  // shares the expression; each thread evaluates it in its own parser
   Coefficient c;
   c = b;
   Coefficient d = std::move(a);
@@ -109,6 +110,55 @@ TEST(Coefficient, CopiesEvaluateConcurrently) {
     });
   for (auto& thread : threads) thread.join();
   for (int w : wrong) EXPECT_EQ(w, 0);
+}
+
+TEST(Coefficient, OneConstInstanceEvaluatesOnManyThreadsAtOnce) {
+  const Coefficient shared = Coefficient::parse("6 + sin(0.05*t)");
+  std::vector<int> wrong(4, 0);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < wrong.size(); ++i)
+    threads.emplace_back([&, i] {
+      for (int k = 0; k < 200'000; ++k) {
+        const double t = 1e-3 * k + static_cast<double>(i);
+        if (std::abs(shared(t) - (6 + std::sin(0.05 * t))) > 1e-14) ++wrong[i];
+      }
+    });
+  for (auto& thread : threads) thread.join();
+  for (int w : wrong) EXPECT_EQ(w, 0);
+  EXPECT_EQ(shared.text(), "6 + sin(0.05*t)");
+}
+
+TEST(Coefficient, ResultsAreBitIdenticalAcrossCopiesAndThreads) {
+  const std::string text = "5 + _pi*t^2 / (1 + exp(-t)) - (t > 2 ? 0.25 : 0)";
+  const Coefficient a = Coefficient::parse(text);
+  const std::vector<double> times = {3.5, 0.0, 1e-3, 2.0, 2.0000001, 17.25, 0.5};
+  std::vector<double> first;
+  for (double t : times) first.push_back(a(t));
+  const Coefficient copy = a;
+  std::vector<double> on_other_thread(times.size());
+  std::thread([&] {
+    const Coefficient fresh = Coefficient::parse(text);
+    for (std::size_t i = times.size(); i-- > 0;) on_other_thread[i] = fresh(times[i]);
+  }).join();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    EXPECT_EQ(copy(times[i]), first[i]) << times[i];
+    EXPECT_EQ(on_other_thread[i], first[i]) << times[i];
+    const double t = times[i];
+    const double expected =
+        5 + std::numbers::pi * (t * t) / (1 + std::exp(-t)) - (t > 2 ? 0.25 : 0);
+    EXPECT_NEAR(first[i], expected, 1e-12 * std::abs(expected)) << t;
+  }
+}
+
+TEST(Coefficient, ManyShortLivedExpressionsNeverMixUp) {
+  // coefficients made and dropped in turn reuse memory; each must still be its own expression
+  for (int k = 0; k < 1000; ++k) {
+    const Coefficient c = Coefficient::parse("t + " + std::to_string(k));
+    EXPECT_EQ(c(0.5), 0.5 + k) << k;
+  }
+  const Coefficient kept = Coefficient::parse("2*t");
+  for (int k = 0; k < 300; ++k) Coefficient::parse("t - " + std::to_string(k))(1.0);
+  EXPECT_EQ(kept(21.0), 42.0);
 }
 
 TEST(CheckParameter, ConstantsAgainstTheMinimum) {
