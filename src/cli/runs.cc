@@ -5,9 +5,9 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
-#include "report/atomic_file.h"
 #include "report/comparison.h"
 #include "report/plot.h"
+#include "util/atomic_file.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
@@ -122,8 +122,8 @@ void simulate_all(std::vector<Run>& runs) {
 void write_run(const Run& run, const fs::path& dir, bool plot) {
   fs::create_directories(dir);
   report::write_trace_csv(run.result.trace, dir / "trace.csv");
-  report::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
-  report::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
+  util::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
+  util::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
   if (plot && report::plotting_available())
     report::plot_cases(
         {{run.name, dir / "trace.csv"}},
@@ -161,11 +161,10 @@ std::string write_table(const fs::path& out, const std::string& stem,
   fs::create_directories(out);
   std::vector<report::CaseMetrics> table;
   for (size_t i = 0; i < runs.size(); ++i) table.push_back({labels[i], runs[i].metrics});
-  report::write_file_atomically(out / (stem + ".csv"),
-                                report::comparison_csv(label_columns, table));
+  util::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(label_columns, table));
   const std::string markdown =
       report::comparison_markdown(runs.front().scenario.name, label_columns, table);
-  report::write_file_atomically(out / (stem + ".md"), markdown);
+  util::write_file_atomically(out / (stem + ".md"), markdown);
   return markdown;
 }
 

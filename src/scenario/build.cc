@@ -9,8 +9,8 @@
 #include "control/smith_position.h"
 #include "control/smith_velocity.h"
 #include "friction/registry.h"
-#include "report/decimal.h"
 #include "scenario/loop_models.h"
+#include "util/decimal.h"
 #include "util/field_error.h"
 
 namespace sliderlab::scenario {
@@ -119,7 +119,7 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
     const auto given = s.friction_parameters.find(spec.key);
     const std::string text = given != s.friction_parameters.end()
                                  ? given->second
-                                 : report::shortest_decimal(spec.default_value);
+                                 : util::shortest_decimal(spec.default_value);
     const bool force_like = spec.unit.find('N') != std::string::npos;
     if (normal_load == 1.0 || !force_like) {
       values.set(spec.key, friction::Coefficient::parse(text));
@@ -129,7 +129,7 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
     values.set(spec.key, c.is_constant()
                              ? friction::Coefficient(c(0.0) * normal_load)
                              : friction::Coefficient::parse("(" + text + ")*" +
-                                                            report::shortest_decimal(normal_load)));
+                                                            util::shortest_decimal(normal_load)));
   }
   return friction::make_model(model, values, mode);
 }

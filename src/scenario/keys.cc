@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "control/observer_function.h"
-#include "report/decimal.h"
+#include "util/decimal.h"
 
 namespace sliderlab::scenario {
 
@@ -33,7 +33,7 @@ struct Codec<double> {
   static double parse(const std::string& t, const std::string& k, const Sources& s) {
     return parse_number(t, k, s);
   }
-  static std::string show(double x) { return report::shortest_decimal(x); }
+  static std::string show(double x) { return util::shortest_decimal(x); }
 };
 template <>
 struct Codec<std::optional<double>> {
@@ -42,7 +42,7 @@ struct Codec<std::optional<double>> {
     return parse_number(t, k, s);
   }
   static std::string show(const std::optional<double>& x) {
-    return x ? report::shortest_decimal(*x) : std::string();
+    return x ? util::shortest_decimal(*x) : std::string();
   }
 };
 template <>
@@ -268,7 +268,7 @@ std::vector<KeyInfo> all_keys() {
     if (b.key != "friction.given_as") continue;
     for (const auto& [key, spec] : friction_keys())
       keys.push_back(
-          {key, report::shortest_decimal(spec.default_value), spec.unit,
+          {key, util::shortest_decimal(spec.default_value), spec.unit,
            spec.meaning + " (" + models_using(key) + "); a number or an expression in t"});
   }
   return keys;
@@ -292,7 +292,7 @@ std::string resolved_ini(const Scenario& s) {
       const auto it = s.friction_parameters.find(spec.key);
       emit("friction." + spec.key, it != s.friction_parameters.end()
                                        ? it->second
-                                       : report::shortest_decimal(spec.default_value));
+                                       : util::shortest_decimal(spec.default_value));
     }
   }
   return out.str();

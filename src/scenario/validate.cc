@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "friction/registry.h"
-#include "report/decimal.h"
 #include "scenario/build.h"
+#include "util/decimal.h"
 #include "util/field_error.h"
 
 namespace sliderlab::scenario {
@@ -17,8 +17,8 @@ void require_whole_ticks(double seconds, double dt, const Sources& sources,
   const double ticks = seconds / dt;
   const double rounded = std::round(ticks);
   sources.require(std::abs(ticks - rounded) <= 1e-9 * std::max(1.0, ticks), key,
-                  report::shortest_decimal(seconds) + " s is not a whole number of ticks of dt = " +
-                      report::shortest_decimal(dt) + " s");
+                  util::shortest_decimal(seconds) + " s is not a whole number of ticks of dt = " +
+                      util::shortest_decimal(dt) + " s");
 }
 
 void validate_signal(const sim::SignalSpec& spec, const std::string& section,
@@ -71,10 +71,9 @@ void validate(const Scenario& s, const Sources& src) {
   // the trace holds every tick in memory (about 100 bytes each)
   src.require(s.duration / s.dt <= 1e7, "scenario.duration",
               "more than 1e7 ticks of dt; shorten the run or raise dt");
-  src.require(s.mass > 0, "plant.mass",
-              "must be > 0 (got " + report::shortest_decimal(s.mass) + ")");
+  src.require(s.mass > 0, "plant.mass", "must be > 0 (got " + util::shortest_decimal(s.mass) + ")");
   src.require(s.delay >= 0, "plant.delay",
-              "must be >= 0 (got " + report::shortest_decimal(s.delay) + ")");
+              "must be >= 0 (got " + util::shortest_decimal(s.delay) + ")");
   require_whole_ticks(s.delay, s.dt, src, "plant.delay");
   if (s.model_mass) src.require(*s.model_mass > 0, "controller.model_mass", "must be > 0");
   if (s.model_delay) {
