@@ -246,13 +246,7 @@ void plot_nyquist(const std::vector<std::pair<std::string, fs::path>>& curves,
 }  // namespace
 
 int analyze_main(const std::vector<std::string>& args) {
-  Options options;
-  try {
-    options = parse(args);
-  } catch (const std::exception& e) {
-    std::cerr << "sliderlab analyze: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const Options options = parse(args);
   if (options.help) {
     std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
                  "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
@@ -263,25 +257,16 @@ int analyze_main(const std::vector<std::string>& args) {
     return kExitOk;
   }
 
-  scenario::Scenario s;
+  scenario::LoadOptions load;
+  load.command_line = options.scenario_args;
+  const scenario::Scenario s = scenario::load(options.scenario, load);
   std::vector<LoopReport> reports;
   try {
-    scenario::LoadOptions load;
-    load.command_line = options.scenario_args;
-    s = scenario::load(options.scenario, load);
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "sliderlab analyze: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  try {
     reports = analyze_scenario(s);
-  } catch (const scenario::ScenarioError& e) {
-    std::cerr << "sliderlab analyze: " << e.what() << "\n";
-    return kExitBadInput;
+  } catch (const scenario::ScenarioError&) {
+    throw;
   } catch (const std::exception& e) {
-    std::cerr << "sliderlab analyze: " << options.scenario << ": analysis failed: " << e.what()
-              << "\n";
-    return kExitFailure;
+    throw std::runtime_error(options.scenario + ": analysis failed: " + e.what());
   }
 
   std::ostringstream text;
@@ -324,8 +309,7 @@ int analyze_main(const std::vector<std::string>& args) {
     if (options.plot && report::plotting_available())
       plot_nyquist(curves, "Nyquist: " + s.name, dir / "nyquist.png");
   } catch (const std::exception& e) {
-    std::cerr << "sliderlab analyze: " << dir.string() << ": " << e.what() << "\n";
-    return kExitFailure;
+    throw std::runtime_error(dir.string() + ": " + e.what());
   }
   std::cout << text.str();
   if (!options.json) std::cout << "wrote " << dir.string() << "/\n";

@@ -278,55 +278,44 @@ DesignedLoop design_from_flags(const po::variables_map& vm) {
   }
 }
 
-// a command line, scenario or design that cannot be used as given, rather than a failure
-bool is_bad_input(const std::exception& e) {
-  return dynamic_cast<const UsageError*>(&e) || dynamic_cast<const po::error*>(&e) ||
-         dynamic_cast<const scenario::ScenarioError*>(&e);
-}
-
 }  // namespace
 
 int design_main(const std::vector<std::string>& args) {
   const po::options_description options = design_options();
-  try {
-    const CommandLine line = parse_command_line(args, options);
-    const po::variables_map& vm = line.options;
-    if (vm.count("help")) {
-      std::cout << "usage: sliderlab design SCENARIO.ini [--json] [--section.key=value ...]\n"
-                   "       sliderlab design --objective TEXT --K X --delay X [--alpha4 X] "
-                   "[--alpha5 X] [--wd X] [--loop velocity|position] [--json]\n"
-                << options << "\nexit codes: 0 ok, 1 failure, 2 bad input\n";
-      return kExitOk;
-    }
-    const bool json = vm.count("json") > 0;
-    std::ostringstream out;
-    // a design flag means a design from flags: every other word is then out of place
-    std::optional<std::string> flag;
-    for (const char* name : kDesignFlags)
-      if (!flag && vm.count(name)) flag = name;
-    if (!flag && !vm["loop"].defaulted()) flag = "loop";
-    if (flag || !line.file) {
-      // the scenario words hold the file too (the scenario parser skips it)
-      std::vector<std::string> extra = line.scenario_keys;
-      if (const auto it = std::find(extra.begin(), extra.end(), line.file.value_or(""));
-          it != extra.end())
-        extra.erase(it);
-      if (!extra.empty()) throw UsageError("unexpected argument '" + extra.front() + "'");
-      if (line.file)
-        throw UsageError("'" + *line.file + "': a design from flags (--" + *flag +
-                         ") takes no scenario; a scenario takes loop keys, e.g. --velocity_loop.K");
-      print_smith(out, {design_from_flags(vm)}, json);
-    } else {
-      scenario::LoadOptions load;
-      load.command_line = line.scenario_keys;
-      print_scenario_design(out, scenario::load(*line.file, load), json);
-    }
-    std::cout << out.str();
+  const CommandLine line = parse_command_line(args, options);
+  const po::variables_map& vm = line.options;
+  if (vm.count("help")) {
+    std::cout << "usage: sliderlab design SCENARIO.ini [--json] [--section.key=value ...]\n"
+                 "       sliderlab design --objective TEXT --K X --delay X [--alpha4 X] "
+                 "[--alpha5 X] [--wd X] [--loop velocity|position] [--json]\n"
+              << options << "\nexit codes: 0 ok, 1 failure, 2 bad input\n";
     return kExitOk;
-  } catch (const std::exception& e) {
-    std::cerr << "sliderlab design: " << e.what() << "\n";
-    return is_bad_input(e) ? kExitBadInput : kExitFailure;
   }
+  const bool json = vm.count("json") > 0;
+  std::ostringstream out;
+  // a design flag means a design from flags: every other word is then out of place
+  std::optional<std::string> flag;
+  for (const char* name : kDesignFlags)
+    if (!flag && vm.count(name)) flag = name;
+  if (!flag && !vm["loop"].defaulted()) flag = "loop";
+  if (flag || !line.file) {
+    // the scenario words hold the file too (the scenario parser skips it)
+    std::vector<std::string> extra = line.scenario_keys;
+    if (const auto it = std::find(extra.begin(), extra.end(), line.file.value_or(""));
+        it != extra.end())
+      extra.erase(it);
+    if (!extra.empty()) throw UsageError("unexpected argument '" + extra.front() + "'");
+    if (line.file)
+      throw UsageError("'" + *line.file + "': a design from flags (--" + *flag +
+                       ") takes no scenario; a scenario takes loop keys, e.g. --velocity_loop.K");
+    print_smith(out, {design_from_flags(vm)}, json);
+  } else {
+    scenario::LoadOptions load;
+    load.command_line = line.scenario_keys;
+    print_scenario_design(out, scenario::load(*line.file, load), json);
+  }
+  std::cout << out.str();
+  return kExitOk;
 }
 
 }  // namespace sliderlab::cli

@@ -52,7 +52,7 @@ int friction_main(const std::vector<std::string>& args) {
       "points", po::value<int>(&o.points)->default_value(401), "points of the sweep")(
       "no-plot", po::bool_switch(), "skip friction.png");
   scenario::Scenario rig;
-  try {
+  {
     const CommandLine line = parse_command_line(args, d);
     const po::variables_map& vm = line.options;
     if (vm.count("help")) {
@@ -62,43 +62,35 @@ int friction_main(const std::vector<std::string>& args) {
                 << d;
       return kExitOk;
     }
-    if (!line.file) throw scenario::ScenarioError("missing RIG.ini (see --help)");
-    if (!(o.v_max > 0)) throw scenario::ScenarioError("command line: --v-max: must be > 0");
-    if (o.points < 2) throw scenario::ScenarioError("command line: --points: must be >= 2");
+    if (!line.file) throw UsageError("missing RIG.ini (see --help)");
+    if (!(o.v_max > 0)) throw UsageError("command line: --v-max: must be > 0");
+    if (o.points < 2) throw UsageError("command line: --points: must be >= 2");
     o.rig = *line.file;
     if (vm.count("out")) o.out = vm["out"].as<std::string>();
     o.plot = !vm["no-plot"].as<bool>();
     scenario::LoadOptions load;
     load.command_line = line.scenario_keys;
     rig = scenario::load(o.rig, load);
-  } catch (const std::exception& e) {
-    std::cerr << "sliderlab: " << e.what() << "\n";
-    return kExitBadInput;
   }
-  try {
-    const fs::path out = o.out.empty()
-                             ? fs::path("out") / (fs::path(o.rig).stem().string() + "-friction")
-                             : fs::path(o.out);
-    fs::create_directories(out);
-    const auto model = scenario::make_friction_model(rig, friction::ZeroSpeedMode::naive);
-    friction::CurveOptions curve_options;
-    curve_options.v_max = o.v_max;
-    curve_options.points = o.points;
-    report::write_curve_csv(out / "curve.csv", friction::steady_state_curve(*model, curve_options));
-    const bool dynamic =
-        !friction::find_model(rig.friction_model)->static_law && rig.friction_model != "none";
-    if (dynamic)
-      report::write_hysteresis_csv(out / "hysteresis.csv", friction::presliding_hysteresis(*model));
-    if (o.plot && report::plotting_available())
-      plot_friction(out, rig.friction_model + " friction of " + fs::path(o.rig).filename().string(),
-                    dynamic);
-    std::cout << rig.friction_model << " friction: " << o.points << " speeds up to " << o.v_max
-              << " m/s" << (dynamic ? ", pre-sliding loop" : "") << " -> " << out.string() << "\n";
-    return kExitOk;
-  } catch (const std::exception& e) {
-    std::cerr << "sliderlab: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  const fs::path out = o.out.empty()
+                           ? fs::path("out") / (fs::path(o.rig).stem().string() + "-friction")
+                           : fs::path(o.out);
+  fs::create_directories(out);
+  const auto model = scenario::make_friction_model(rig, friction::ZeroSpeedMode::naive);
+  friction::CurveOptions curve_options;
+  curve_options.v_max = o.v_max;
+  curve_options.points = o.points;
+  report::write_curve_csv(out / "curve.csv", friction::steady_state_curve(*model, curve_options));
+  const bool dynamic =
+      !friction::find_model(rig.friction_model)->static_law && rig.friction_model != "none";
+  if (dynamic)
+    report::write_hysteresis_csv(out / "hysteresis.csv", friction::presliding_hysteresis(*model));
+  if (o.plot && report::plotting_available())
+    plot_friction(out, rig.friction_model + " friction of " + fs::path(o.rig).filename().string(),
+                  dynamic);
+  std::cout << rig.friction_model << " friction: " << o.points << " speeds up to " << o.v_max
+            << " m/s" << (dynamic ? ", pre-sliding loop" : "") << " -> " << out.string() << "\n";
+  return kExitOk;
 }
 
 }  // namespace sliderlab::cli
