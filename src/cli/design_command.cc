@@ -74,7 +74,7 @@ void print_smith_text(std::ostream& out, const DesignedLoop& loop) {
   std::ostringstream delay;
   delay << spec.delay;
   const std::string e = "e^{-" + delay.str() + " s}";
-  out << loop.loop << " loop: objective " << spec.objective.to_string();
+  out << util::enum_name(loop.loop) << " loop: objective " << spec.objective.to_string();
   if (spec.objective.reject_sine_frequency)
     out << " (wd = " << *spec.objective.reject_sine_frequency << " rad/s)";
   out << ", K = " << spec.K << " 1/s, Td = " << spec.delay << " s";
@@ -84,7 +84,7 @@ void print_smith_text(std::ostream& out, const DesignedLoop& loop) {
   out << "\n";
   out << "  Q(s)  = " << d.Q.to_string() << "\n";
   out << "  C0(s) = " << d.C0.to_string() << "\n";
-  if (loop.loop == "position") {
+  if (loop.loop == scenario::LoopRole::position) {
     out << "  C_p(s) = C0(s) / (1 + C0(s) (1 - T0v(s) " << e << ") / s)\n";
     out << "  T(s)  = " << d.T0.to_string() << " * T_v(s)\n";
   } else {
@@ -105,7 +105,7 @@ nlohmann::json smith_json(const DesignedLoop& loop) {
     residuals.push_back(r.residual);
     conditions.push_back(r.condition);
   }
-  nlohmann::json j = {{"loop", loop.loop},
+  nlohmann::json j = {{"loop", util::enum_name(loop.loop)},
                       {"objective", spec.objective.to_string()},
                       {"K", spec.K},
                       {"delay", spec.delay},
@@ -134,7 +134,7 @@ void print_smith(std::ostream& out, const std::vector<DesignedLoop>& loops, bool
 
 // One baseline loop as the run builds it: command = scale C(s) (reference - measured).
 struct BaselineLoop {
-  std::string loop;  // velocity | position
+  scenario::LoopRole loop;
   const scenario::LoopSpec* spec;
   TransferFunction C;
   double scale = 1;    // kg for a mass-normalised velocity loop, else 1
@@ -154,10 +154,10 @@ std::vector<BaselineLoop> baseline_loops(const scenario::Scenario& s) {
   const TransferFunction cv = scenario::baseline_controller(s, s.velocity_loop);
   const double scale = scenario::baseline_force_scale(s);
   const TransferFunction tv = unity_feedback({cv.num * scale, cv.den * s_poly * s.mass});
-  loops.push_back({"velocity", &s.velocity_loop, cv, scale, tv});
+  loops.push_back({scenario::LoopRole::velocity, &s.velocity_loop, cv, scale, tv});
   if (s.position_mode()) {
     const TransferFunction cp = scenario::baseline_controller(s, s.position_loop);
-    loops.push_back({"position", &s.position_loop, cp, 1.0,
+    loops.push_back({scenario::LoopRole::position, &s.position_loop, cp, 1.0,
                      unity_feedback({cp.num * tv.num, cp.den * tv.den * s_poly})});
   }
   return loops;
@@ -165,19 +165,19 @@ std::vector<BaselineLoop> baseline_loops(const scenario::Scenario& s) {
 
 // P in 1/s and I in 1/s^2 on the mass-normalised plant 1/s, N s/m and N/m on 1/(M s)
 std::pair<std::string, std::string> gain_units(const BaselineLoop& b) {
-  if (b.loop == "velocity" && !b.spec->mass_normalised) return {"N s/m", "N/m"};
+  if (b.loop == scenario::LoopRole::velocity && !b.spec->mass_normalised) return {"N s/m", "N/m"};
   return {"1/s", "1/s^2"};
 }
 
 void print_baseline_text(std::ostream& out, const scenario::Scenario& s, const BaselineLoop& b) {
   const auto [p_unit, i_unit] = gain_units(b);
-  out << b.loop << " loop: " << util::enum_name(s.controller_type) << " baseline, P = " << b.spec->P
-      << " " << p_unit;
+  out << util::enum_name(b.loop) << " loop: " << util::enum_name(s.controller_type)
+      << " baseline, P = " << b.spec->P << " " << p_unit;
   if (b.integral()) out << ", I = " << b.spec->I << " " << i_unit;
   out << "\n  C(s)  = " << b.C.to_string() << "\n";
   std::ostringstream delay;
   delay << s.delay;
-  if (b.loop == "velocity") {
+  if (b.loop == scenario::LoopRole::velocity) {
     out << "  u = ";
     if (b.spec->mass_normalised) out << b.scale << " kg * ";
     out << "C(s) (v_ref - v), the rig's plant e^{-" << delay.str() << " s} / (" << s.mass
@@ -185,13 +185,14 @@ void print_baseline_text(std::ostream& out, const scenario::Scenario& s, const B
   } else {
     out << "  v_cmd = C(s) (r_p - p), around the velocity loop\n";
   }
-  out << "  T0(s) = " << b.T.to_string() << "  (" << (b.loop == "velocity" ? "" : "cascade ")
+  out << "  T0(s) = " << b.T.to_string() << "  ("
+      << (b.loop == scenario::LoopRole::velocity ? "" : "cascade ")
       << "closed loop without the delay)\n";
   print_poles(out, "T0", b.T.poles());
 }
 
 nlohmann::json baseline_json(const scenario::Scenario& s, const BaselineLoop& b) {
-  nlohmann::json j = {{"loop", b.loop},
+  nlohmann::json j = {{"loop", util::enum_name(b.loop)},
                       {"controller", util::enum_name(s.controller_type)},
                       {"P", b.spec->P},
                       {"scale", b.scale},
@@ -235,7 +236,7 @@ po::options_description design_options() {
       ("alpha4", po::value<double>(), "first free coefficient of Q's denominator")
       ("alpha5", po::value<double>(), "second free coefficient of Q's denominator")
       ("wd", po::value<double>(), "sinusoidal disturbance frequency, rad/s")
-      ("loop", po::value<std::string>()->default_value("velocity"), "velocity | position")
+      ("loop", po::value<std::string>()->default_value("velocity"), util::enum_choices<scenario::LoopRole>().c_str())
       ("json", "one JSON object per loop");
   // clang-format on
   return desc;
@@ -257,9 +258,11 @@ DesignedLoop design_from_flags(const po::variables_map& vm) {
   for (const char* required : {"objective", "K", "delay"})
     if (!vm.count(required)) throw UsageError(std::string("--") + required + " is required");
   if (vm.count("alpha5") && !vm.count("alpha4")) throw UsageError("--alpha5 needs --alpha4");
-  const std::string loop = vm["loop"].as<std::string>();
-  if (loop != "velocity" && loop != "position")
-    throw UsageError("--loop must be velocity or position, not '" + loop + "'");
+  const std::string loop_text = vm["loop"].as<std::string>();
+  const auto loop = util::parse_enum<scenario::LoopRole>(loop_text);
+  if (!loop)
+    throw UsageError("--loop must be " + util::enum_choices<scenario::LoopRole>() + ", not '" +
+                     loop_text + "'");
   try {
     LoopDesignSpec spec;
     spec.K = vm["K"].as<double>();
@@ -272,7 +275,7 @@ DesignedLoop design_from_flags(const po::variables_map& vm) {
     for (const char* alpha : {"alpha4", "alpha5"})
       if (vm.count(alpha)) spec.q_denominator.push_back(vm[alpha].as<double>());
     const LoopDesign design = control::design_loop(spec);
-    return {loop, spec, design};
+    return {*loop, spec, design};
   } catch (const std::invalid_argument& e) {
     throw flag_error(e);
   }

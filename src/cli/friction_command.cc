@@ -81,8 +81,8 @@ int friction_main(const std::vector<std::string>& args) {
   curve_options.v_max = o.v_max;
   curve_options.points = o.points;
   report::write_curve_csv(out / "curve.csv", friction::steady_state_curve(*model, curve_options));
-  const bool dynamic =
-      !friction::find_model(rig.friction_model)->static_law && rig.friction_model != "none";
+  // a dynamic model has a pre-sliding regime to show
+  const bool dynamic = model->presliding_length(0.0) > 0;
   if (dynamic)
     report::write_hysteresis_csv(out / "hysteresis.csv", friction::presliding_hysteresis(*model));
   if (o.plot && report::plotting_available())

@@ -68,7 +68,7 @@ Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double refere
 
 std::string metrics_json(const Metrics& m) {
   nlohmann::ordered_json j;
-  j["tracked"] = m.tracked == TrackedSignal::position ? "position" : "velocity";
+  j["tracked"] = util::enum_name(m.tracked);
   j["iae"] = m.iae;
   j["ise"] = m.ise;
   j["settling_time_2pct"] =

@@ -14,14 +14,19 @@
 //                       which is what a delay-free design (T = T0 e^{-Td s}) can null
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
 #include "report/trace.h"
+#include "util/enum_codec.h"
 
 namespace sliderlab::report {
 
 enum class TrackedSignal { position, velocity };
+constexpr std::array<util::EnumName<TrackedSignal>, 2> enum_names(TrackedSignal) {
+  return {{{TrackedSignal::position, "position"}, {TrackedSignal::velocity, "velocity"}}};
+}
 
 struct Metrics {
   TrackedSignal tracked = TrackedSignal::position;

@@ -84,11 +84,11 @@ std::unique_ptr<control::FrictionEstimator> make_observer(const Scenario& s) {
 
 std::vector<DesignedLoop> design_loops(const Scenario& s, const Sources& sources) {
   std::vector<DesignedLoop> loops;
-  const auto add = [&](const std::string& loop, const LoopSpec& spec) {
-    const std::string section = loop + "_loop";
+  const auto add = [&](LoopRole loop, const LoopSpec& spec) {
+    const std::string section = std::string(util::enum_name(loop)) + "_loop";
     try {
       DesignedLoop designed{loop, loop_spec(spec, s.controller_delay()), {}};
-      const bool true_plant = loop == "position" && spec.plant == LoopPlant::velocity_loop;
+      const bool true_plant = loop == LoopRole::position && spec.plant == LoopPlant::velocity_loop;
       designed.design = true_plant ? control::design_position_loop_true_plant(
                                          designed.spec, loops.front().design.T0)
                                    : control::design_loop(designed.spec);
@@ -99,8 +99,8 @@ std::vector<DesignedLoop> design_loops(const Scenario& s, const Sources& sources
       sources.fail(section + ".objective", e.what());
     }
   };
-  add("velocity", s.velocity_loop);
-  if (s.position_mode()) add("position", s.position_loop);
+  add(LoopRole::velocity, s.velocity_loop);
+  if (s.position_mode()) add(LoopRole::position, s.position_loop);
   return loops;
 }
 

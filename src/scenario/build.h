@@ -19,7 +19,7 @@ namespace sliderlab::scenario {
 // the position loop designed against the plant its spec names. Throws ScenarioError
 // naming the key of a design that cannot be made.
 struct DesignedLoop {
-  std::string loop;
+  LoopRole loop;
   control::LoopDesignSpec spec;
   control::LoopDesign design;
 };

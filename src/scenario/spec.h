@@ -40,6 +40,12 @@ constexpr std::array<util::EnumName<ControllerType>, 4> enum_names(ControllerTyp
   return {{{smith, "smith"}, {p_p, "p-p"}, {pi_pi, "pi-pi"}, {open_loop, "open_loop"}}};
 }
 
+// the loops of the cascade, inner first
+enum class LoopRole { velocity, position };
+constexpr std::array<util::EnumName<LoopRole>, 2> enum_names(LoopRole) {
+  return {{{LoopRole::velocity, "velocity"}, {LoopRole::position, "position"}}};
+}
+
 enum class ControlMode { position, velocity };
 constexpr std::array<util::EnumName<ControlMode>, 2> enum_names(ControlMode) {
   return {{{ControlMode::position, "position"}, {ControlMode::velocity, "velocity"}}};
