@@ -1,6 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The paths every test needs, in one generated file (not in each test's flags).
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cc CONTENT
+"#include \"test_paths.h\"
+namespace sliderlab::testing {
+const std::string& source_dir_path() {
+  static const std::string path = \"${PROJECT_SOURCE_DIR}\";
+  return path;
+}
+const std::string& sliderlab_binary_path() {
+  static const std::string path = \"$<TARGET_FILE:sliderlab>\";
+  return path;
+}
+}  // namespace sliderlab::testing
+")
+add_library(sliderlab_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cc)
+target_include_directories(sliderlab_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # Every *_test.cc below tests/ is one test binary; the scenario folder is handed to them.
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 if(NOT TARGET sliderlab_render)
@@ -11,14 +28,12 @@ foreach(source ${test_sources})
   add_executable(${stem} ${source})
   target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
-                        sliderlab_cli GTest::gtest GTest::gtest_main)
+                        sliderlab_cli sliderlab_test_paths GTest::gtest GTest::gtest_main)
+  target_compile_options(${stem} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.h)
   if(TARGET sliderlab_render)
     target_link_libraries(${stem} PRIVATE sliderlab_render)
     target_compile_definitions(${stem} PRIVATE SLIDERLAB_HAVE_RENDER=1)
   endif()
-  target_compile_definitions(${stem} PRIVATE
-    SLIDERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SLIDERLAB_BINARY="$<TARGET_FILE:sliderlab>")
   add_dependencies(${stem} sliderlab)
   gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
 endforeach()

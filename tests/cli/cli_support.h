@@ -42,8 +42,8 @@ class CommandTest : public ::testing::Test {
 
   // runs `sliderlab ARGS` from the source folder, capturing both streams
   CommandResult sliderlab(const std::string& args) {
-    const std::string command = "cd '" SLIDERLAB_SOURCE_DIR "' && '" SLIDERLAB_BINARY "' " + args +
-                                " >'" + (dir_ / "stdout").string() + "' 2>'" +
+    const std::string command = "cd '" + SLIDERLAB_SOURCE_DIR + "' && '" + SLIDERLAB_BINARY + "' " +
+                                args + " >'" + (dir_ / "stdout").string() + "' 2>'" +
                                 (dir_ / "stderr").string() + "'";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
