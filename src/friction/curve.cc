@@ -1,5 +1,6 @@
 #include "friction/curve.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -40,17 +41,36 @@ double steady_state_force(FrictionModel& model, double v, double t) {
   throw std::runtime_error("friction at v = " + util::shortest_decimal(v) + " m/s did not settle");
 }
 
+double curve_v_min(const CurveOptions& options) {
+  const double scale = options.velocity_scale > 0 && std::isfinite(options.velocity_scale)
+                           ? kCurveVMinPerVelocityScale * options.velocity_scale
+                           : kDefaultCurveVMin;
+  return std::min(options.v_min > 0 ? options.v_min : scale, 0.1 * options.v_max);
+}
+
+std::vector<double> curve_speeds(const CurveOptions& options) {
+  if (!(options.v_max > 0) || !std::isfinite(options.v_max) || options.points < 2 ||
+      !(options.v_min >= 0))
+    throw std::invalid_argument("friction curve: needs v_max > 0, v_min >= 0, at least 2 points");
+  const int per_side = options.points / 2;
+  const double v_min = curve_v_min(options);
+  std::vector<double> magnitudes(static_cast<std::size_t>(per_side));
+  for (int k = 0; k < per_side; ++k)
+    magnitudes[static_cast<std::size_t>(k)] =
+        per_side == 1 ? options.v_max
+                      : v_min * std::pow(options.v_max / v_min, k / (per_side - 1.0));
+  magnitudes.back() = options.v_max;  // exactly, whatever pow rounds to
+  std::vector<double> speeds;
+  speeds.reserve(2 * magnitudes.size());
+  for (auto m = magnitudes.rbegin(); m != magnitudes.rend(); ++m) speeds.push_back(-*m);
+  speeds.insert(speeds.end(), magnitudes.begin(), magnitudes.end());
+  return speeds;
+}
+
 std::vector<CurvePoint> steady_state_curve(FrictionModel& model, const CurveOptions& options) {
-  if (!(options.v_max > 0) || !std::isfinite(options.v_max) || options.points < 2)
-    throw std::invalid_argument("friction curve: needs v_max > 0 and at least 2 points");
   std::vector<CurvePoint> curve;
-  curve.reserve(static_cast<std::size_t>(options.points));
-  const double last = options.points - 1;
-  for (int j = 0; j < options.points; ++j) {
-    const double v = options.v_max * (2.0 * j / last - 1.0);
-    if (v == 0.0) continue;
+  for (const double v : curve_speeds(options))
     curve.push_back({v, steady_state_force(model, v, options.time)});
-  }
   return curve;
 }
 

@@ -23,11 +23,28 @@ struct HysteresisPoint {
   double force = 0;  // N
 };
 
+// The sweep's speeds: points/2 speeds per sign, log-spaced in |v| from v_min to v_max and
+// mirrored, so the grid runs monotonically from -v_max to -v_min and from v_min to v_max
+// (v = 0 itself is left out: friction is set-valued there). The log spacing puts as many
+// speeds in each decade, so a Stribeck peak of width v_s << v_max is resolved: with
+// v_min = v_s/1000 the curve's largest |F| is within 0.1 % (delta = 1) of F(0+) = F_s.
 struct CurveOptions {
-  double v_max = 2.0;  // sweep over [-v_max, v_max], m/s
-  int points = 401;    // evenly spaced; v = 0 itself is left out (friction is set-valued there)
-  double time = 0;     // coefficients are taken at this time, s
+  double v_max = 2.0;         // largest |v|, m/s
+  int points = 401;           // speeds in all, points/2 of each sign (at least 2 points)
+  double time = 0;            // coefficients are taken at this time, s
+  double v_min = 0;           // smallest |v|, m/s; 0: derived as below
+  double velocity_scale = 0;  // the model's Stribeck velocity v_s, m/s; 0: none known
 };
+
+constexpr double kDefaultCurveVMin = 1e-5;           // m/s, v_min without a velocity scale
+constexpr double kCurveVMinPerVelocityScale = 1e-3;  // v_min = this x v_s
+
+// The smallest |v| of the sweep: options.v_min if given, else 1e-3 v_s with a velocity
+// scale, else 1e-5 m/s; never above v_max/10 (so the grid spans at least a decade).
+double curve_v_min(const CurveOptions& options);
+// The sweep's speeds, ascending (see CurveOptions). Throws std::invalid_argument unless
+// 0 < v_max < inf, points >= 2 and 0 <= v_min.
+std::vector<double> curve_speeds(const CurveOptions& options);
 
 // Steady-state friction F(v) at a constant velocity v (m/s) and coefficient time t (s).
 // Static laws (StaticFriction): the kinetic law. Other models: reset(), then v held over
@@ -36,6 +53,7 @@ struct CurveOptions {
 // constant v, whatever the tick. Throws std::runtime_error if F does not settle.
 double steady_state_force(FrictionModel& model, double v, double t = 0);
 
+// steady_state_force at each speed of curve_speeds(options)
 std::vector<CurvePoint> steady_state_curve(FrictionModel& model, const CurveOptions& options = {});
 
 struct HysteresisOptions {

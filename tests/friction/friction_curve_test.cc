@@ -1,6 +1,7 @@
 // Friction curves: the steady-state sweep (Fig. 2.1) and the pre-sliding loop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -46,6 +47,36 @@ TEST(Curve, StribeckIsEquation2_5Corrected) {
   }
 }
 
+// The rig of the Stribeck-peak report: F_s = 15 N, v_s = 0.01 m/s. The model's own formula
+// at v -> 0+ is F_s (2.5); an evenly spaced grid of 401 points over +-2 m/s starts at
+// |v| = 0.01 = v_s and shows 5 + 10/e = 8.7 N there (with F_v v on top). The log grid
+// from v_min = 1e-3 v_s must show the peak to 1 %.
+TEST(Curve, DefaultGridResolvesTheStribeckPeak) {
+  constexpr double kFs = 15, kVs = 0.01, kPeakTolerance = 0.01;  // relative
+  auto model = make("stribeck", {{"a_c", "5"}, {"F_s", "15"}, {"v_s", "0.01"}});
+  CurveOptions options;
+  options.velocity_scale = kVs;
+  const auto curve = steady_state_curve(*model, options);
+  double peak = 0;
+  for (const CurvePoint& p : curve) peak = std::max(peak, std::abs(p.force));
+  EXPECT_NEAR(peak, kFs, kPeakTolerance * kFs);
+  EXPECT_NEAR(curve_v_min(options), 1e-5, 1e-20);
+  // the grid: 200 speeds a sign, strictly ascending, from -v_max to v_max, mirrored, no 0
+  ASSERT_EQ(curve.size(), 400u);
+  EXPECT_EQ(curve.front().v, -options.v_max);
+  EXPECT_EQ(curve.back().v, options.v_max);
+  for (std::size_t k = 1; k < curve.size(); ++k) EXPECT_LT(curve[k - 1].v, curve[k].v) << k;
+  for (std::size_t k = 0; k < curve.size(); ++k) {
+    EXPECT_NE(curve[k].v, 0.0);
+    EXPECT_EQ(curve[k].v, -curve[curve.size() - 1 - k].v);
+  }
+  EXPECT_EQ(curve[200].v, 1e-5);
+  // without the velocity scale the stated default 1e-5 m/s; an explicit v_min wins
+  EXPECT_EQ(curve_v_min({2.0, 401, 0, 0, 0}), kDefaultCurveVMin);
+  EXPECT_EQ(curve_v_min({2.0, 401, 0, 1e-4, kVs}), 1e-4);
+  EXPECT_EQ(curve_v_min({1e-3, 401, 0, 0, 1.0}), 1e-4);  // at most v_max/10
+}
+
 TEST(Curve, DahlSettlesAtTheCoulombLevel) {
   for (const std::string name : {"dahl", "dahl_general"}) {
     auto model = make(name, {{"a_c", "4"}});
@@ -71,6 +102,7 @@ TEST(Curve, RejectsBadOptions) {
   auto model = make("coulomb");
   EXPECT_THROW(steady_state_curve(*model, {0.0, 10, 0}), std::invalid_argument);
   EXPECT_THROW(steady_state_curve(*model, {1.0, 1, 0}), std::invalid_argument);
+  EXPECT_THROW(steady_state_curve(*model, {1.0, 10, 0, -1}), std::invalid_argument);
 }
 
 // the loop's net work per cycle, N m (> 0: the contact dissipates)
