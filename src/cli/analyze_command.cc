@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli/analyze_bode.h"
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "control/frequency_response.h"
@@ -41,7 +42,7 @@ po::options_description command_options() {
   po::options_description d("analyze options");
   d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
                                          "output folder (default out/<scenario.name>-analysis)")(
-      "no-plot", po::bool_switch(), "skip the gnuplot Nyquist figure")(
+      "no-plot", po::bool_switch(), "skip the gnuplot Nyquist and Bode figures")(
       "json", po::bool_switch(), "print one JSON object per loop instead of text");
   return d;
 }
@@ -251,7 +252,10 @@ int analyze_main(const std::vector<std::string>& args) {
     std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
                  "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
                  "from the linear model with its exact delays (no friction, no observer).\n"
-                 "Writes OUT/nyquist_<loop>.csv, OUT/analysis.json and OUT/nyquist.png.\n\n"
+                 "Writes OUT/nyquist_<loop>.csv (omega,re,im), OUT/bode_<loop>.csv (omega,\n"
+                 "L_dB,phase_deg,S_dB,T_dB: |L|, arg L, |S| = |1/(1+L)|, |T| = |L/(1+L)|),\n"
+                 "OUT/margins.csv, OUT/analysis.json, OUT/nyquist.png and OUT/bode.png (the\n"
+                 "margins marked).\n\n"
               << command_options() << "\nexit codes: " << kExitOk << " ok, " << kExitFailure
               << " analysis failed, " << kExitBadInput << " bad input\n";
     return kExitOk;
@@ -283,7 +287,8 @@ int analyze_main(const std::vector<std::string>& args) {
     for (const LoopReport& r : reports) print_text(text, r);
     // the outermost loop's characteristic is the whole cascade's
     text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")
-         << " (closed-loop modes of the " << reports.back().analysis.model.name << " loop)\n";
+         << " (linear model: no friction, no observer; closed-loop modes of the "
+         << reports.back().analysis.model.name << " loop)\n";
   }
 
   const fs::path dir =
@@ -305,9 +310,20 @@ int analyze_main(const std::vector<std::string>& args) {
         curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
       }
     }
+    std::vector<BodeLoop> bode;
+    std::vector<fs::path> bode_files;
+    for (const LoopReport& r : reports) {
+      bode.push_back(bode_loop(r.analysis));
+      bode_files.push_back(dir / ("bode_" + r.analysis.model.name + ".csv"));
+      util::write_file_atomically(bode_files.back(), bode_csv(bode.back()));
+    }
+    util::write_file_atomically(dir / "margins.csv", margins_csv(bode));
     util::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
-    if (options.plot && report::plotting_available())
+    if (options.plot && report::plotting_available()) {
       plot_nyquist(curves, "Nyquist: " + s.name, dir / "nyquist.png");
+      plot_bode(bode, bode_files, "Bode: " + s.name + " (linear model: no friction, no observer)",
+                dir / "bode.png");
+    }
   } catch (const std::exception& e) {
     throw std::runtime_error(dir.string() + ": " + e.what());
   }

@@ -9,8 +9,9 @@
 // gains, the other loop fixed, where stability is lost), confirmed at 0.99x and 1.01x.
 // Friction and the friction observer are not part of the linear model.
 //
-// Writes DIR/nyquist_<loop>.csv (omega,re,im; omega in rad/s), DIR/analysis.json and, with
-// gnuplot on PATH and without --no-plot, DIR/nyquist.png; DIR defaults to
+// Writes DIR/nyquist_<loop>.csv (omega,re,im; omega in rad/s), DIR/bode_<loop>.csv and
+// DIR/margins.csv (analyze_bode.h), DIR/analysis.json and, with gnuplot on PATH and without
+// --no-plot, DIR/nyquist.png and DIR/bode.png; DIR defaults to
 // out/<scenario name>-analysis. Every file is written atomically, and only after the whole
 // analysis succeeded. Bad input: one line on stderr naming the file or key, exit 2.
 #pragma once

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@ namespace {
 
 using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -41,6 +43,64 @@ std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_
         out.push_back(b);
       };
   for (size_t i = 1; i < base.size(); ++i) refine(base[i - 1], base[i], 0);
+  return out;
+}
+
+namespace {
+
+double largest_delay(const QuasiRational& loop) {
+  double tau = 0;
+  for (const auto* q : {&loop.num, &loop.den})
+    for (const auto& t : q->terms()) tau = std::max(tau, std::abs(t.delay));
+  return tau;
+}
+
+BodePoint bode_point(double omega, cd L, double phase) {
+  const double one_plus = 20 * std::log10(std::abs(1.0 + L));
+  const double gain = 20 * std::log10(std::abs(L));
+  return {omega, gain, phase * 180 / kPi, -one_plus, gain - one_plus};
+}
+
+}  // namespace
+
+std::vector<BodePoint> bode_response(const QuasiRational& loop, double omega_min, double omega_max,
+                                     int origin_order, const std::vector<double>& include,
+                                     int points_per_decade) {
+  if (!(omega_min > 0) || !(omega_max > omega_min) || points_per_decade < 1)
+    throw std::invalid_argument("bode_response: need 0 < omega_min < omega_max");
+  const int count = std::max(
+      2, static_cast<int>(std::ceil(std::log10(omega_max / omega_min) * points_per_decade)) + 1);
+  std::vector<double> grid;
+  for (int i = 0; i < count; ++i)
+    grid.push_back(omega_min * std::pow(omega_max / omega_min, i / (count - 1.0)));
+  grid.back() = omega_max;
+  for (double w : include)
+    if (w > omega_min && w < omega_max) grid.push_back(w);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+
+  const double widest = largest_delay(loop) > 0 ? kBodePhaseStep / largest_delay(loop) : kInf;
+  const auto L = [&](double w) { return loop(cd(0.0, w)); };
+  cd previous = L(grid.front());
+  // the branch nearest the low-frequency asymptote's -k 90 deg
+  const double asymptote = -origin_order * kPi / 2;
+  double phase = std::arg(previous);
+  phase += 2 * kPi * std::round((asymptote - phase) / (2 * kPi));
+  std::vector<BodePoint> out{bode_point(grid.front(), previous, phase)};
+  const std::function<void(double, double, cd, int)> walk = [&](double a, double b, cd Lb,
+                                                                int depth) {
+    const double step = phase_step(previous, Lb);
+    if (depth < 40 && (std::abs(step) > kBodePhaseStep || b - a > widest)) {
+      const double m = std::sqrt(a * b);
+      walk(a, m, L(m), depth + 1);
+      walk(m, b, Lb, depth + 1);
+      return;
+    }
+    phase += phase_step(previous, Lb);
+    previous = Lb;
+    out.push_back(bode_point(b, Lb, phase));
+  };
+  for (size_t i = 1; i < grid.size(); ++i) walk(grid[i - 1], grid[i], L(grid[i]), 0);
   return out;
 }
 

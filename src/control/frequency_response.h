@@ -29,6 +29,26 @@ struct NyquistPoint {
 std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_min,
                                         double omega_max, int points_per_decade = 100);
 
+// One frequency of a loop's Bode diagram, with its sensitivities (python-control's
+// bode_plot and gangof4 conventions: magnitudes in dB, phase in degrees, unwrapped).
+struct BodePoint {
+  double omega = 0;             // rad/s
+  double magnitude_db = 0;      // 20 log10 |L(j w)|
+  double phase_deg = 0;         // arg L(j w), continuous in omega
+  double sensitivity_db = 0;    // |S| = |1/(1 + L)|, dB
+  double complementary_db = 0;  // |T| = |L/(1 + L)|, dB
+};
+// L(j w) on a logarithmic grid from omega_min to omega_max (rad/s) plus the frequencies of
+// `include` inside it, refined until consecutive phases differ by at most kBodePhaseStep
+// and consecutive frequencies by at most kBodePhaseStep / (largest delay of num and den),
+// so the unwrapped phase follows every turn of a delay's -w Td. The phase starts on the
+// branch of arg L(j omega_min) nearest -90 deg x origin_order (an integrator starts at
+// -90 deg, a double integrator at -180 deg).
+constexpr double kBodePhaseStep = 0.05;  // rad
+std::vector<BodePoint> bode_response(const QuasiRational& loop, double omega_min, double omega_max,
+                                     int origin_order, const std::vector<double>& include = {},
+                                     int points_per_decade = 50);
+
 // Frequencies that hold every crossover of a strictly proper loop with a retarded den:
 // below omega_min the loop is dominated by its low-frequency asymptote, above omega_max
 // |L| < 1e-3 (so no gain crossover and no gain margin below 1000 lies beyond).

@@ -1,7 +1,9 @@
 #include "control/margins.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 namespace sliderlab::control {
@@ -80,6 +82,20 @@ Margins margins(const QuasiRational& loop, const FrequencyRange& range) {
     }
   }
   return m;
+}
+
+FrequencyRange bode_band(const Margins& m, const FrequencyRange& range) {
+  double low = std::numeric_limits<double>::infinity(), high = 0;
+  const auto take = [&](double omega) {
+    if (!(omega > 0)) return;  // NaN: no such crossover
+    low = std::min(low, omega);
+    high = std::max(high, omega);
+  };
+  for (const Crossing& c : m.gain_crossovers) take(c.omega);
+  take(m.phase_crossover_omega);
+  take(m.lower_phase_crossover_omega);
+  if (high == 0) return {std::max(range.omega_min, 1e-3), range.omega_max};
+  return {std::max(range.omega_min, low / 100), std::min(range.omega_max, 10 * high)};
 }
 
 }  // namespace sliderlab::control

@@ -48,4 +48,10 @@ struct Margins {
 Margins margins(const QuasiRational& loop);
 Margins margins(const QuasiRational& loop, const FrequencyRange& range);
 
+// The band a Bode diagram of the loop shows: from two decades below the lowest frequency
+// its margins are read at (every gain crossover, the phase crossovers of the gain margin and
+// the lower gain margin) to one decade above the highest, inside `range`; without any, from
+// 1e-3 rad/s to the top of `range`.
+FrequencyRange bode_band(const Margins& margins, const FrequencyRange& range);
+
 }  // namespace sliderlab::control
