@@ -265,8 +265,10 @@ int analyze_main(const std::vector<std::string>& args) {
   load.command_line = options.scenario_args;
   const scenario::Scenario s = scenario::load(options.scenario, load);
   std::vector<LoopReport> reports;
+  std::vector<BodeLoop> bode;  // computed before anything is written
   try {
     reports = analyze_scenario(s);
+    for (const LoopReport& r : reports) bode.push_back(bode_loop(r.analysis));
   } catch (const scenario::ScenarioError&) {
     throw;
   } catch (const std::exception& e) {
@@ -310,12 +312,10 @@ int analyze_main(const std::vector<std::string>& args) {
         curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
       }
     }
-    std::vector<BodeLoop> bode;
     std::vector<fs::path> bode_files;
-    for (const LoopReport& r : reports) {
-      bode.push_back(bode_loop(r.analysis));
-      bode_files.push_back(dir / ("bode_" + r.analysis.model.name + ".csv"));
-      util::write_file_atomically(bode_files.back(), bode_csv(bode.back()));
+    for (const BodeLoop& loop : bode) {
+      bode_files.push_back(dir / ("bode_" + loop.name + ".csv"));
+      util::write_file_atomically(bode_files.back(), bode_csv(loop));
     }
     util::write_file_atomically(dir / "margins.csv", margins_csv(bode));
     util::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
