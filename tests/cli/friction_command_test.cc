@@ -35,13 +35,15 @@ std::vector<std::pair<double, double>> read_curve(const std::string& csv) {
   return rows;
 }
 
-// F_s = 15 N, v_s = 0.01 m/s: the formula (2.5) at v -> 0+ is F_s. Before the log grid the
-// smallest speed was 0.01 m/s and the curve's largest |F| 11.8 N.
+// a_c = 10 N, F_s = 15 N, v_s = 0.01 m/s: the formula (2.5) at v -> 0+ is F_s. Before the
+// log grid the smallest speed was 0.01 m/s = v_s, and the curve's largest |F| was
+// 10 + 5/e + F_v 0.01 = 11.8 N.
 TEST_F(FrictionCommand, DefaultGridShowsTheStribeckPeakOfTheRig) {
   constexpr double kFs = 15, kPeakTolerance = 0.01, kVMax = 2;
   const fs::path out = dir_ / "peak";
   const auto r = sliderlab(
-      "friction models/thesis_rig.ini --no-plot --friction.model=stribeck --friction.F_s=15 "
+      "friction models/thesis_rig.ini --no-plot --friction.model=stribeck --friction.a_c=10 "
+      "--friction.F_s=15 "
       "--friction.v_s=0.01 --out '" +
       out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
