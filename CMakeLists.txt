@@ -44,7 +44,7 @@ sliderlab_library(sliderlab_control src/control sliderlab_util Eigen3::Eigen)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 sliderlab_library(sliderlab_friction src/friction sliderlab_util PkgConfig::MUPARSER)
 # report writes what friction computes (its curves) as CSV
-sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction
+sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction Eigen3::Eigen
                   nlohmann_json::nlohmann_json)
 sliderlab_library(sliderlab_sim src/sim sliderlab_util sliderlab_control sliderlab_friction
                   sliderlab_report PkgConfig::BULLET)

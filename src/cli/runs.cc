@@ -30,6 +30,13 @@ std::string seconds_or_dash(const std::optional<double>& t) {
   return buffer;
 }
 
+std::string hertz_or_dash(const std::optional<double>& f) {
+  if (!f) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g Hz", *f);
+  return buffer;
+}
+
 }  // namespace
 
 po::options_description runs_options(const RunsCommand& command) {
@@ -148,8 +155,15 @@ void print_summary(const Run& run, const fs::path& dir) {
     std::printf("   settling (2 %%) %s   overshoot %.3g %%",
                 seconds_or_dash(m.settling_time_2pct).c_str(), *m.overshoot_pct);
   std::printf("\n");
+  if (m.settled && !*m.settled) std::printf("  not settled: %s\n", m.not_settled.c_str());
   std::printf("  steady-state error %.3g %s (max %.3g in the last 10 %%)\n", m.steady_state_error,
               position ? "m" : "m/s", m.max_tail_error);
+  std::printf("  tail p-p: e %.3g %s, v %.3g m/s, u %.3g N, F_hat %.3g N; e at %s\n",
+              m.tail_error_pp, position ? "m" : "m/s", m.tail_velocity_pp, m.tail_u_pp,
+              m.tail_f_hat_pp, hertz_or_dash(m.tail_error_frequency_hz).c_str());
+  std::printf("  effort: u RMS %.3g N, peak %.3g N, total variation %.3g N\n", m.u_rms, m.u_peak,
+              m.u_total_variation);
+  if (m.stalled) std::printf("  STALLED: %s\n", m.stall.c_str());
   if (m.diverged) std::printf("  DIVERGED: %s\n", m.divergence.c_str());
   std::printf("  -> %s\n", dir.string().c_str());
 }

@@ -57,6 +57,9 @@ class Dahl final : public FrictionModel {
 
   void reset() override { f_ = 0; }
 
+  // steady state at v -> 0+: a_c (the force tends to a_c sgn(v) while sliding)
+  double breakaway(double t) const override { return std::max(a_c_(t), 0.0); }
+
   double presliding_length(double t) const override {
     const double sigma0 = sigma0_(t);
     return sigma0 > 0 ? std::max(a_c_(t), kMinLevel) / sigma0 : 0.0;

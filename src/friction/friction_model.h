@@ -46,6 +46,12 @@ class FrictionModel {
     (void)t;
     return 0.0;
   }
+  // the largest force the model holds a body at rest with at time t (s), N: a static
+  // law's break-away, a dynamic model's steady-state level at v -> 0+; 0 without friction
+  virtual double breakaway(double t) const {
+    (void)t;
+    return 0.0;
+  }
 };
 
 // A static law F(v, t) for v != 0 together with its break-away force F(0+, t).
@@ -88,6 +94,7 @@ class StaticFriction final : public FrictionModel {
                  double rest_band = kDefaultRestBand);
   double force(const FrictionInput& input) override;
   bool holds_at_rest() const override { return holding_; }
+  double breakaway(double t) const override { return law_->breakaway(t); }
   const StaticFrictionLaw& law() const { return *law_; }
   ZeroSpeedMode mode() const { return mode_; }
 

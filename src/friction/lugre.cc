@@ -50,6 +50,9 @@ class Lugre final : public FrictionModel {
 
   void reset() override { z_ = 0; }
 
+  // steady state at v -> 0+: g(0) = F_s
+  double breakaway(double t) const override { return std::max(f_s_(t), 0.0); }
+
   double presliding_length(double t) const override {
     const LugreParameters p = at(t);
     return p.sigma0 > 0 ? std::max({p.a_c, p.f_s, kMinLevel}) / p.sigma0 : 0.0;

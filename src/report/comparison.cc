@@ -22,7 +22,10 @@ std::string comparison_csv(const std::vector<std::string>& label_columns,
                            const std::vector<CaseMetrics>& cases) {
   std::string out;
   for (const std::string& column : label_columns) out += column + ",";
-  out += "iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged\n";
+  out +=
+      "iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged,"
+      "settled,tail_error_pp,tail_error_frequency_hz,tail_u_pp,tail_f_hat_pp,u_rms,u_peak,"
+      "u_total_variation,stalled\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
     for (const std::string& label : c.labels) out += label + ",";
@@ -30,7 +33,13 @@ std::string comparison_csv(const std::vector<std::string>& label_columns,
            (m.settling_time_2pct ? shortest_decimal(*m.settling_time_2pct) : "") + "," +
            (m.overshoot_pct ? shortest_decimal(*m.overshoot_pct) : "") + "," +
            shortest_decimal(m.steady_state_error) + "," + shortest_decimal(m.max_tail_error) + "," +
-           (m.diverged ? "true" : "false") + "\n";
+           (m.diverged ? "true" : "false") + "," +
+           (m.settled ? (*m.settled ? "true" : "false") : "") + "," +
+           shortest_decimal(m.tail_error_pp) + "," +
+           (m.tail_error_frequency_hz ? shortest_decimal(*m.tail_error_frequency_hz) : "") + "," +
+           shortest_decimal(m.tail_u_pp) + "," + shortest_decimal(m.tail_f_hat_pp) + "," +
+           shortest_decimal(m.u_rms) + "," + shortest_decimal(m.u_peak) + "," +
+           shortest_decimal(m.u_total_variation) + "," + (m.stalled ? "true" : "false") + "\n";
   }
   return out;
 }
@@ -46,8 +55,8 @@ std::string comparison_markdown(const std::string& title,
   }
   out +=
       " IAE | ISE | settling 2 % (s) | overshoot (%) | steady-state error | max tail error | "
-      "diverged |\n";
-  out += rule + "---:|---:|---:|---:|---:|---:|---|\n";
+      "diverged | tail e p-p | tail e (Hz) | tail F_hat p-p (N) | u RMS (N) | stalled |\n";
+  out += rule + "---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
     out += "|";
@@ -58,7 +67,10 @@ std::string comparison_markdown(const std::string& title,
                                  : "-") +
            " | " + (m.overshoot_pct ? readable(*m.overshoot_pct) : "-") + " | " +
            readable(m.steady_state_error) + " | " + readable(m.max_tail_error) + " | " +
-           (m.diverged ? "yes" : "no") + " |\n";
+           (m.diverged ? "yes" : "no") + " | " + readable(m.tail_error_pp) + " | " +
+           (m.tail_error_frequency_hz ? readable(*m.tail_error_frequency_hz) : "-") + " | " +
+           readable(m.tail_f_hat_pp) + " | " + readable(m.u_rms) + " | " +
+           (m.stalled ? "yes" : "no") + " |\n";
   }
   return out;
 }

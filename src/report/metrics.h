@@ -1,9 +1,11 @@
 // Tracking metrics of one run, on the error e = r_p - p (position control) or
-// e = r_v - v (velocity control).
+// e = r_v - v (velocity control). Rows are evenly spaced by dt; row k stands for the
+// tick [t_k, t_k + dt), so the run lasts duration = rows * dt (the simulated time) and
+// "the tail" is the rows with t >= t_0 + 0.9 duration (the last 10 % of the ticks).
 //
 //   iae, ise            integral of |e| and e^2 over the run (rectangle rule, per tick)
-//   settling_time_2pct  end of the last excursion outside 2 % of the final reference
-//                       (empty when the run never settles)
+//   settling_time_2pct  end of the last excursion outside 2 % of the final reference,
+//                       given only for a settled run (see settled)
 //   overshoot_pct       largest excursion past the final reference, % of it (>= 0)
 // Both need a final reference: one that is non-zero and constant over the last 10 % of
 // the run (a step); for other references they are empty.
@@ -12,11 +14,31 @@
 //   steady_state_error_delayed  mean |r(t - Td) - y(t)| over the last 10 %: the error
 //                       against the reference delayed by the plant's transport delay,
 //                       which is what a delay-free design (T = T0 e^{-Td s}) can null
+//
+// Tail (last 10 %): peak-to-peak (max - min) of e, v, u and F_hat, and
+//   tail_error_frequency_hz  dominant frequency of e: the largest peak of the Hann-windowed
+//                       DFT of the tail error with its least-squares line removed, refined
+//                       by a parabola through the peak bin and its neighbours (empty when
+//                       that residual is exactly zero or the tail has under 8 rows)
+// Effort over the whole run: u_rms = sqrt(mean u^2), u_peak = max |u|,
+//   u_total_variation = sum |u_k - u_{k-1}|.
+// settled (empty without a final step reference): the error stays inside the 2 % band
+//   from some row to the end AND the tail is quiet: tail p-p of e <= 2 % of |final
+//   reference| and tail p-p of u and of F_hat each <= kQuietForceFraction of the force
+//   scale, the largest break-away force of the run (or peak |u| on a friction-free rig).
+//   not_settled says why when settled is false.
+// Break-away (given per row by the caller, the rig friction's break-away at t): the force
+//   reaching the body apart from friction is u_delayed + F_comp + d (an open-loop drive's
+//   force is its u). stalled: the rig has friction (break-away > 0 somewhere) and that
+//   force never exceeds the break-away, |u_delayed + F_comp + d| <= breakaway at every
+//   row; stall says by how little. breakaway_force is the largest break-away of the run,
+//   peak_applied_force the largest |u_delayed + F_comp + d|.
 #pragma once
 
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "report/trace.h"
 #include "util/enum_codec.h"
@@ -41,10 +63,34 @@ struct Metrics {
   bool diverged = false;
   std::string divergence;
   double duration = 0;
+  // tail
+  double tail_error_pp = 0;
+  double tail_velocity_pp = 0;
+  double tail_u_pp = 0;
+  double tail_f_hat_pp = 0;
+  std::optional<double> tail_error_frequency_hz;
+  // effort
+  double u_rms = 0;
+  double u_peak = 0;
+  double u_total_variation = 0;
+  // settling and stall
+  std::optional<bool> settled;
+  std::string not_settled;
+  double breakaway_force = 0;
+  double peak_applied_force = 0;
+  bool stalled = false;
+  std::string stall;
 };
 
-// reference_delay: Td, s, for steady_state_error_delayed
-Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay = 0);
+// largest tail p-p of u and F_hat of a quiet tail, as a fraction of the force scale
+inline constexpr double kQuietForceFraction = 0.01;
+
+// reference_delay: Td, s, for steady_state_error_delayed; breakaway: the rig friction's
+// break-away force at each row's t, N (empty: unknown, no stall verdict)
+Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay = 0,
+                        const std::vector<double>& breakaway = {});
+// dominant frequency of evenly spaced samples, Hz, as tail_error_frequency_hz above
+std::optional<double> dominant_frequency(std::vector<double> samples, double dt);
 std::string metrics_json(const Metrics& metrics);  // one JSON object, keys as above
 
 }  // namespace sliderlab::report

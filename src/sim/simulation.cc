@@ -11,6 +11,7 @@ Simulation::Simulation(SimulationSetup setup)
       command_line_(setup_.delay_ticks),
       compensation_line_(setup_.delay_ticks) {
   if (!setup_.controller) throw std::invalid_argument("simulation: a controller is required");
+  friction_ = setup_.friction.get();
   rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction));
   ticks_total_ = std::lround(setup_.duration / setup_.rig.dt);
   setup_.controller->reset();
@@ -49,6 +50,7 @@ bool Simulation::tick(report::Trace& trace) {
   last_u_ = row.u;
   last_u_delayed_ = row.u_delayed;
   trace.rows.push_back(row);
+  breakaway_.push_back(friction_ ? friction_->breakaway(t) : 0.0);
   ++tick_;
 
   const double p = rig_->position();
@@ -74,7 +76,7 @@ bool Simulation::tick(report::Trace& trace) {
 
 report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
                         double reference_delay) {
-  report::Metrics m = report::compute_metrics(run.trace, tracked, reference_delay);
+  report::Metrics m = report::compute_metrics(run.trace, tracked, reference_delay, run.breakaway);
   m.diverged = run.diverged;
   m.divergence = run.divergence;
   return m;
@@ -83,13 +85,15 @@ report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
+  breakaway_.reserve(static_cast<size_t>(ticks_total_) + 1);
   while (tick_ < ticks_total_) {
     if (!tick(result.trace)) {
       result.diverged = true;
       result.divergence = divergence_;
-      return result;
+      break;
     }
   }
+  result.breakaway = std::move(breakaway_);
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "control/cascade.h"
 #include "control/delay_line.h"
@@ -60,7 +61,8 @@ struct SimulationSetup {
 struct RunResult {
   report::Trace trace;
   bool diverged = false;
-  std::string divergence;  // what left its bound, and when
+  std::string divergence;         // what left its bound, and when
+  std::vector<double> breakaway;  // the rig friction's break-away force at each row's t, N
 };
 
 // The run's tracking metrics, with its divergence; reference_delay is the plant's Td.
@@ -80,6 +82,8 @@ class Simulation {
  private:
   SimulationSetup setup_;
   std::unique_ptr<Rig> rig_;
+  const friction::FrictionModel* friction_ = nullptr;  // owned by rig_
+  std::vector<double> breakaway_;                      // per recorded row, N
   control::DelayLine command_line_;
   control::DelayLine compensation_line_;
   long tick_ = 0;

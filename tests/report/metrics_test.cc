@@ -1,7 +1,8 @@
 // Every metric of metrics.h on synthetic traces whose answers are known on paper.
 //
-// Times are k/64 s, exact in binary, over 10 s: the last 10 % is t >= 9 s, rows
-// 576 .. 640, so tail counts and switching rows are exact.
+// Times are k/64 s, exact in binary; 640 rows of one tick each make a 10 s run (rows
+// t = 0 .. 10 - 1/64 s, as a simulation records them): the last 10 % is t >= 9 s, rows
+// 576 .. 639, so tail counts and switching rows are exact.
 #include "report/metrics.h"
 
 #include <gtest/gtest.h>
@@ -9,13 +10,14 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace sliderlab::report {
 namespace {
 
 constexpr double kDt = 1.0 / 64;  // s
-constexpr int kRows = 641;        // t = 0 .. 10 s
-constexpr int kTailRows = 65;     // t = 9 .. 10 s
+constexpr int kRows = 640;        // t = 0 .. 10 - dt s
+constexpr int kTailRows = 64;     // t = 9 .. 10 - dt s
 constexpr double kRounding = 1e-12;
 
 using TimeFunction = std::function<double(double)>;
@@ -141,9 +143,10 @@ TEST(Metrics, DelayedSteadyStateErrorComparesWithTheReferenceTdEarlier) {
   EXPECT_EQ(m.steady_state_error_delayed, 0.0);
 }
 
-TEST(Metrics, FinalErrorIsTheSignedErrorOfTheLastRowAndDurationItsTime) {
+TEST(Metrics, FinalErrorIsTheSignedErrorOfTheLastRowAndDurationTheSimulatedTime) {
+  // the last row is at 10 - dt and stands for the tick up to 10 s
   const Metrics m = position_metrics(kUnitStep, [](double t) { return 1.0 + 0.1 * t; });
-  EXPECT_NEAR(m.final_error, -1.0, kRounding);
+  EXPECT_NEAR(m.final_error, -0.1 * (10 - kDt), kRounding);
   EXPECT_EQ(m.duration, 10.0);
 }
 
@@ -180,6 +183,204 @@ TEST(Metrics, JsonWritesAnEmptyMetricAsNull) {
   EXPECT_NE(json.find("\"settling_time_2pct\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"overshoot_pct\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"tracked\": \"position\""), std::string::npos) << json;
+}
+
+// ---- tail, effort, settling and stall (metrics.h) ----
+
+// the trace above with every column given by a function of the row
+using RowFunction = std::function<void(TraceRow&)>;
+Trace trace_with(const RowFunction& fill, int rows = kRows, double dt = kDt) {
+  Trace trace;
+  for (int k = 0; k < rows; ++k) {
+    TraceRow row;
+    row.t = static_cast<double>(k) * dt;
+    fill(row);
+    trace.rows.push_back(row);
+  }
+  return trace;
+}
+
+constexpr double kTwoPi = 2 * M_PI;
+
+TEST(Metrics, DurationIsTheSimulatedTimeOfARecordedRun) {
+  // 20 000 ticks of 1 ms, rows t = k dt as the simulation records them: 20 s, not 19.999
+  const Trace trace = trace_with([](TraceRow&) {}, 20000, 1e-3);
+  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).duration, 20.0);
+}
+
+TEST(Metrics, TailPeakToPeakCoversTheLastTenPercentOnly) {
+  // from 9 s: e = A sin(8 pi t) (rows at pi/8 steps hit +-1 exactly), v, u, F_hat sines of
+  // amplitudes B, C, D; before 9 s everything is 100 times larger and must not count
+  const double a = 0.003, b = 0.02, c = 1.5, d = 4.0;
+  const Trace trace = trace_with([&](TraceRow& r) {
+    const double scale = r.t < 9 ? 100.0 : 1.0;
+    const double s = std::sin(kTwoPi * 4 * r.t);
+    r.r_p = 1.0;
+    r.p = 1.0 - scale * a * s;
+    r.v = scale * b * s;
+    r.u = scale * c * s;
+    r.F_hat = -scale * d * s;
+  });
+  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  EXPECT_NEAR(m.tail_error_pp, 2 * a, kRounding);
+  EXPECT_NEAR(m.tail_velocity_pp, 2 * b, kRounding);
+  EXPECT_NEAR(m.tail_u_pp, 2 * c, kRounding);
+  EXPECT_NEAR(m.tail_f_hat_pp, 2 * d, kRounding);
+}
+
+// a 20 s run at 1 ms whose tail error is A sin(2 pi f t) + a drift
+Trace oscillating_tail(double frequency, double drift_per_second) {
+  return trace_with(
+      [&](TraceRow& r) {
+        r.r_p = 1.0;
+        r.p = 1.0 - 1e-3 * std::sin(kTwoPi * frequency * r.t) - drift_per_second * r.t;
+      },
+      20000, 1e-3);
+}
+
+TEST(Metrics, TailFrequencyIsTheSineOfTheTailErrorBetweenDftBins) {
+  // the tail is 2 s long: bins are 0.5 Hz apart; 26.3 Hz falls between bins 52 and 53 and
+  // the parabolic refinement must place it within a tenth of a bin
+  constexpr double kTenthOfABin = 0.05;  // Hz
+  for (const double f : {26.3, 26.0, 3.7, 120.2}) {
+    const Metrics m = compute_metrics(oscillating_tail(f, 0.0), TrackedSignal::position);
+    ASSERT_TRUE(m.tail_error_frequency_hz) << f;
+    EXPECT_NEAR(*m.tail_error_frequency_hz, f, kTenthOfABin) << f;
+  }
+}
+
+TEST(Metrics, TailFrequencyIgnoresALinearDrift) {
+  // a drift of 10 times the sine's amplitude over the tail would lead a de-meaned DFT to its
+  // lowest bin; the removed least-squares line leaves the sine
+  const Metrics m = compute_metrics(oscillating_tail(26.3, 5e-3), TrackedSignal::position);
+  ASSERT_TRUE(m.tail_error_frequency_hz);
+  EXPECT_NEAR(*m.tail_error_frequency_hz, 26.3, 0.05);
+}
+
+TEST(Metrics, TailFrequencyPicksTheLargerOfTwoSinesAndIsEmptyForAConstantError) {
+  std::vector<double> x;
+  for (int k = 0; k < 2000; ++k)
+    x.push_back(0.2 * std::sin(kTwoPi * 5 * k * 1e-3) + std::sin(kTwoPi * 40 * k * 1e-3));
+  ASSERT_TRUE(dominant_frequency(x, 1e-3));
+  EXPECT_NEAR(*dominant_frequency(x, 1e-3), 40.0, 0.05);
+  EXPECT_FALSE(dominant_frequency(std::vector<double>(2000, 0.25), 1e-3));
+  EXPECT_FALSE(
+      compute_metrics(oscillating_tail(0.0, 0.0), TrackedSignal::position).tail_error_frequency_hz);
+}
+
+TEST(Metrics, EffortOfASquareWaveCommand) {
+  // u = +-U switching every 8 rows: RMS U, peak U, 640/8 - 1 = 79 switches of 2U each
+  const double u = 3.0;
+  const Trace trace = trace_with([&](TraceRow& r) {
+    const long k = std::lround(r.t / kDt);
+    r.u = (k / 8) % 2 ? -u : u;
+  });
+  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  EXPECT_NEAR(m.u_rms, u, kRounding);
+  EXPECT_EQ(m.u_peak, u);
+  EXPECT_NEAR(m.u_total_variation, 79 * 2 * u, kRounding);
+}
+
+// a unit step settled at t = ln 50 (e = e^{-t}), with F_hat swinging +-swing in the tail
+Trace settled_step(double f_hat_swing, double u_swing) {
+  return trace_with([&](TraceRow& r) {
+    const long k = std::lround(r.t / kDt);
+    r.r_p = 1.0;
+    r.p = 1.0 - std::exp(-r.t);
+    r.F_hat = k % 2 ? f_hat_swing : -f_hat_swing;
+    r.u = k % 2 ? u_swing : -u_swing;
+  });
+}
+
+const std::vector<double> kBreakaway(kRows, 6.0);  // N: quiet limit 1 % of it, 0.06 N
+
+TEST(Metrics, SettledNeedsAQuietForceTailNotOnlyTheBand) {
+  const double limit = kQuietForceFraction * 6.0;
+  // F_hat p-p just under the limit: settled at ln 50
+  const Metrics quiet =
+      compute_metrics(settled_step(0.45 * limit, 0.0), TrackedSignal::position, 0, kBreakaway);
+  EXPECT_EQ(quiet.settled, true);
+  ASSERT_TRUE(quiet.settling_time_2pct);
+  EXPECT_NEAR(*quiet.settling_time_2pct, std::log(50.0), kDt);
+  // F_hat p-p just over it: the error is as settled as before, the run is not
+  const Metrics f_hat =
+      compute_metrics(settled_step(0.55 * limit, 0.0), TrackedSignal::position, 0, kBreakaway);
+  EXPECT_EQ(f_hat.settled, false);
+  EXPECT_FALSE(f_hat.settling_time_2pct);
+  EXPECT_NE(f_hat.not_settled.find("F_hat"), std::string::npos) << f_hat.not_settled;
+  EXPECT_EQ(f_hat.max_tail_error, quiet.max_tail_error);
+  // the command alike
+  const Metrics u =
+      compute_metrics(settled_step(0.0, 0.55 * limit), TrackedSignal::position, 0, kBreakaway);
+  EXPECT_EQ(u.settled, false);
+  EXPECT_NE(u.not_settled.find("command u"), std::string::npos) << u.not_settled;
+}
+
+TEST(Metrics, SettledNeedsTheTailErrorSwingWithinTheBand) {
+  // +-1.5 % around the reference: always inside the 2 % band, but 3 % peak to peak
+  const Trace trace = trace_with([](TraceRow& r) {
+    r.r_p = 1.0;
+    r.p = 1.0 + 0.015 * (std::lround(r.t / kDt) % 2 ? 1 : -1);
+  });
+  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  EXPECT_EQ(m.settled, false);
+  EXPECT_NE(m.not_settled.find("tail error"), std::string::npos) << m.not_settled;
+}
+
+TEST(Metrics, QuietForceScaleIsThePeakCommandWithoutFriction) {
+  // no break-away given: the scale is peak |u| = 100 N, the limit 1 N
+  Trace trace = settled_step(0.4, 0.0);
+  trace.rows[10].u = 100.0;
+  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).settled, true);
+  for (TraceRow& r : trace.rows) r.F_hat *= 1.5;  // 1.2 N p-p
+  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).settled, false);
+}
+
+TEST(Metrics, SettledIsEmptyWithoutAFinalStep) {
+  EXPECT_FALSE(position_metrics([](double t) { return t; }, [](double t) { return t; }).settled);
+}
+
+// a run whose body-side forces u_delayed + F_comp + d are given, against break-away 5 N
+Metrics stall_metrics(double u_delayed, double f_comp, double d, double breakaway = 5.0) {
+  const Trace trace = trace_with([&](TraceRow& r) {
+    const double ramp = r.t / 10;  // 0 .. 1 over the run
+    r.u = r.u_delayed = u_delayed * ramp;
+    r.F_comp = f_comp * ramp;
+    r.d = d * ramp;
+  });
+  return compute_metrics(trace, TrackedSignal::position, 0, std::vector<double>(kRows, breakaway));
+}
+
+TEST(Metrics, StalledWhenTheForceOnTheBodyNeverExceedsBreakaway) {
+  // peaks (at the last row, ramp 1 - 1/640) stay under 5 N
+  const Metrics stalled = stall_metrics(4.0, 0.5, 0.4);
+  EXPECT_TRUE(stalled.stalled);
+  EXPECT_NE(stalled.stall.find("break-away"), std::string::npos) << stalled.stall;
+  EXPECT_EQ(stalled.breakaway_force, 5.0);
+  EXPECT_NEAR(stalled.peak_applied_force, 4.9 * (1 - 1.0 / kRows), kRounding);
+  // the compensation counts: a command of 4 N with F_comp 1.2 N breaks away
+  EXPECT_FALSE(stall_metrics(4.0, 1.2, 0.0).stalled);
+  // and opposes: a command of 6 N held back by F_comp -2 N does not
+  EXPECT_TRUE(stall_metrics(6.0, -2.0, 0.0).stalled);
+  // the disturbance counts too
+  EXPECT_FALSE(stall_metrics(4.0, 0.0, 1.2).stalled);
+  // a negative push is judged by its size
+  EXPECT_FALSE(stall_metrics(-5.5, 0.0, 0.0).stalled);
+}
+
+TEST(Metrics, NoStallVerdictWithoutFriction) {
+  EXPECT_FALSE(stall_metrics(0.0, 0.0, 0.0, 0.0).stalled);
+  EXPECT_FALSE(compute_metrics(trace_with([](TraceRow&) {}), TrackedSignal::position).stalled);
+}
+
+TEST(Metrics, JsonKeepsTheOldKeysAndAddsTheNewOnes) {
+  const std::string json = metrics_json(stall_metrics(1.0, 0.0, 0.0));
+  for (const char* key :
+       {"\"iae\"", "\"steady_state_error_delayed\"", "\"duration\": 10.0", "\"tail_error_pp\"",
+        "\"tail_velocity_pp\"", "\"tail_u_pp\"", "\"tail_f_hat_pp\"", "\"tail_error_frequency_hz\"",
+        "\"u_rms\"", "\"u_peak\"", "\"u_total_variation\"", "\"settled\"", "\"breakaway_force\"",
+        "\"peak_applied_force\"", "\"stalled\": true", "\"stall\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 
 }  // namespace
