@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "test_support.h"
 
@@ -80,6 +81,21 @@ TEST(HonestMetrics, AnOpenLoopPushBelowBreakawayStallsAndOneAboveDoesNot) {
   EXPECT_TRUE(below.stalled);
   EXPECT_NE(below.stall.find("5.5 N against 6 N"), std::string::npos) << below.stall;
   EXPECT_FALSE(push(6.5).stalled);
+}
+
+TEST(HonestMetrics, BreakawayIsEachRigsStatedLevel) {
+  // the rig files' numbers: thesis b1 + b2, stiction F_s, LuGre F_s, Dahl a_c
+  const std::pair<const char*, double> rigs[] = {
+      {"thesis_rig", 6.0}, {"stiction_rig", 6.0}, {"lugre_rig", 6.0}, {"dahl_rig", 5.0}};
+  for (const auto& [rig, level] : rigs) {
+    const std::string ini = "[scenario]\nname = rest\nrig = " + kSourceDir + "/models/" + rig +
+                            ".ini\nduration = 0.01\ndt = 0.001\n[controller]\ntype = open_loop\n"
+                            "[observer]\nenabled = false\n";
+    const sim::RunResult run = testing::run(testing::load_scenario(ini));
+    ASSERT_EQ(run.breakaway.size(), run.trace.rows.size()) << rig;
+    EXPECT_EQ(run.breakaway.front(), level) << rig;
+    EXPECT_TRUE(testing::position_metrics(run).stalled) << rig;  // nothing pushes
+  }
 }
 
 }  // namespace
