@@ -124,10 +124,14 @@ std::optional<double> dominant_frequency(std::vector<double> x, double dt) {
     x[k] *= 0.5 - 0.5 * std::cos(2 * M_PI * static_cast<double>(k) / static_cast<double>(n - 1));
   }
   if (!any) return std::nullopt;
+  // zero-padded to a power of two: a prime length would cost O(n^2)
+  size_t padded = 1;
+  while (padded < n) padded *= 2;
+  x.resize(padded, 0.0);
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> spectrum;
   fft.fwd(spectrum, x);
-  const size_t half = n / 2;
+  const size_t half = padded / 2;
   size_t peak = 1;
   for (size_t k = 2; k <= half; ++k)
     if (std::abs(spectrum[k]) > std::abs(spectrum[peak])) peak = k;
@@ -139,7 +143,7 @@ std::optional<double> dominant_frequency(std::vector<double> x, double dt) {
     const double curvature = a - 2 * b + c;
     if (curvature < 0) offset = 0.5 * (a - c) / curvature;
   }
-  return (static_cast<double>(peak) + offset) / (static_cast<double>(n) * dt);
+  return (static_cast<double>(peak) + offset) / (static_cast<double>(padded) * dt);
 }
 
 Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay,

@@ -17,7 +17,8 @@
 //
 // Tail (last 10 %): peak-to-peak (max - min) of e, v, u and F_hat, and
 //   tail_error_frequency_hz  dominant frequency of e: the largest peak of the Hann-windowed
-//                       DFT of the tail error with its least-squares line removed, refined
+//                       DFT (zero-padded to a power of two) of the tail error with its
+//                       least-squares line removed, refined
 //                       by a parabola through the peak bin and its neighbours (empty when
 //                       that residual is exactly zero or the tail has under 8 rows)
 // Effort over the whole run: u_rms = sqrt(mean u^2), u_peak = max |u|,

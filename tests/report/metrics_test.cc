@@ -264,6 +264,11 @@ TEST(Metrics, TailFrequencyPicksTheLargerOfTwoSinesAndIsEmptyForAConstantError) 
   ASSERT_TRUE(dominant_frequency(x, 1e-3));
   EXPECT_NEAR(*dominant_frequency(x, 1e-3), 40.0, 0.05);
   EXPECT_FALSE(dominant_frequency(std::vector<double>(2000, 0.25), 1e-3));
+  // a prime length (zero-padded inside) finds the same sine
+  std::vector<double> prime;
+  for (int k = 0; k < 2003; ++k) prime.push_back(std::sin(kTwoPi * 26.3 * k * 1e-3));
+  ASSERT_TRUE(dominant_frequency(prime, 1e-3));
+  EXPECT_NEAR(*dominant_frequency(prime, 1e-3), 26.3, 0.05);
   EXPECT_FALSE(
       compute_metrics(oscillating_tail(0.0, 0.0), TrackedSignal::position).tail_error_frequency_hz);
 }
