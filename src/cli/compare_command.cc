@@ -61,7 +61,9 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values)
 void plot_comparison(const std::vector<Run>& runs, const fs::path& out) {
   if (!report::plotting_available()) return;
   std::vector<report::PlotCase> plots;
-  for (const Run& run : runs) plots.push_back({run.name, out / run.name / "trace.csv"});
+  for (const Run& run : runs)
+    plots.push_back(
+        {run.name, out / run.name / "trace.csv", run.scenario.observer_enabled, &run.result.trace});
   const scenario::Scenario& first = runs.front().scenario;
   report::plot_cases(plots, first.name, tracked_signal(first), out / "comparison.png");
 }

@@ -119,6 +119,18 @@ void simulate_all(std::vector<Run>& runs) {
   }
 }
 
+namespace {
+
+// what the figure shows: scenario, case, friction and its zero-speed rule, observer
+std::string plot_title(const Run& run) {
+  const scenario::Scenario& s = run.scenario;
+  return s.name + (run.name.empty() ? "" : " / " + run.name) + ": " + s.friction_model +
+         " friction (" + std::string(util::enum_name(s.zero_speed)) + "), observer " +
+         (s.observer_enabled ? "on" : "off");
+}
+
+}  // namespace
+
 void write_run(const Run& run, const fs::path& dir, bool plot) {
   fs::create_directories(dir);
   report::write_trace_csv(run.result.trace, dir / "trace.csv");
@@ -126,9 +138,8 @@ void write_run(const Run& run, const fs::path& dir, bool plot) {
   util::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
   if (plot && report::plotting_available())
     report::plot_cases(
-        {{run.name, dir / "trace.csv"}},
-        run.name.empty() ? run.scenario.name : run.scenario.name + " (" + run.name + ")",
-        tracked_signal(run.scenario), dir / "plot.png");
+        {{run.name, dir / "trace.csv", run.scenario.observer_enabled, &run.result.trace}},
+        plot_title(run), tracked_signal(run.scenario), dir / "plot.png");
 }
 
 void print_summary(const Run& run, const fs::path& dir) {

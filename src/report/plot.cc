@@ -1,10 +1,16 @@
 #include "report/plot.h"
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "report/decimate.h"
 #include "util/atomic_file.h"
 #include "util/child_process.h"
+#include "util/decimal.h"
 
 namespace sliderlab::report {
 
@@ -37,47 +43,229 @@ void gnuplot_png(const std::filesystem::path& png, int width, int height,
   staged.commit();
 }
 
-void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
-                const std::filesystem::path& png) {
-  const bool position = tracked == TrackedSignal::position;
-  std::ostringstream g;
-  g << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
-    << "set multiplot layout 3,1 title " << gnuplot_quote(title) << "\n";
-  struct Panel {
-    std::string ylabel;
-    std::string reference;  // drawn once, dashed ("" for none)
-    std::vector<std::string> columns;
-  };
-  std::vector<Panel> panels;
-  if (position) {
-    panels.push_back({"position (m)", "r_p", {"p"}});
-    panels.push_back({"velocity (m/s)", "", {"v"}});
+int PlotLayout::height(size_t panels) const {
+  const int n = static_cast<int>(panels);
+  return top + n * panel_height + (n - 1) * panel_gap + bottom;
+}
+
+const std::vector<std::string>& case_colours() {
+  // Okabe-Ito, told apart with colour-blind vision too
+  static const std::vector<std::string> colours = {"#0072B2", "#D55E00", "#009E73",
+                                                   "#CC79A7", "#E69F00", "#56B4E9"};
+  return colours;
+}
+
+namespace {
+
+using Value = std::function<double(const TraceRow&)>;
+
+struct SeriesSpec {
+  std::string label;  // legend text after the case name
+  Value value;
+  int dash = 1;  // gnuplot dash type: 1 solid, 2 dashed
+  bool needs_estimate = false;
+};
+
+struct PanelSpec {
+  std::string ylabel;
+  std::string reference_label;  // "" for none
+  Value reference;              // drawn once, from the first trace
+  std::vector<SeriesSpec> series;
+};
+
+std::vector<PanelSpec> panels_for(TrackedSignal tracked) {
+  const Value r_p = [](const TraceRow& r) { return r.r_p; };
+  const Value r_v = [](const TraceRow& r) { return r.r_v; };
+  const SeriesSpec v{"v", [](const TraceRow& r) { return r.v; }};
+  std::vector<PanelSpec> panels;
+  if (tracked == TrackedSignal::position) {
+    panels.push_back({"position (m)", "r_p", r_p, {{"p", [](const TraceRow& r) { return r.p; }}}});
+    panels.push_back({"velocity (m/s)", "", nullptr, {v}});
   } else {
-    panels.push_back({"velocity (m/s)", "r_v", {"v"}});
-    panels.push_back({"force command (N)", "", {"u"}});
+    panels.push_back({"velocity (m/s)", "r_v", r_v, {v}});
   }
-  panels.push_back({"friction (N)", "", {"F", "F_hat"}});
-  for (size_t i = 0; i < panels.size(); ++i) {
-    const Panel& panel = panels[i];
-    g << "set ylabel " << gnuplot_quote(panel.ylabel) << "\n"
-      << (i + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n") << "plot ";
-    std::string separator;
-    if (!panel.reference.empty()) {
-      g << gnuplot_quote(cases.front().trace_csv.string()) << " using 't':'" << panel.reference
-        << "' with lines lw 1 dt 2 lc rgb 'black' title " << gnuplot_quote(panel.reference);
-      separator = ", ";
+  panels.push_back(
+      {"force (N)",
+       "",
+       nullptr,
+       {{"u", [](const TraceRow& r) { return r.u; }},
+        {"u_delayed+F_comp", [](const TraceRow& r) { return r.u_delayed + r.F_comp; }, 2}}});
+  panels.push_back({"friction (N)",
+                    "",
+                    nullptr,
+                    {{"F", [](const TraceRow& r) { return r.F; }},
+                     {"F_hat", [](const TraceRow& r) { return r.F_hat; }, 2, true}}});
+  return panels;
+}
+
+// One curve of a panel, decimated.
+struct Curve {
+  std::string title;
+  std::string colour;
+  int dash = 1;
+  std::vector<Column> columns;
+  bool reference = false;  // drawn thinner, over the cases, listed first
+  Envelope envelope;
+};
+
+std::vector<Column> columns_of(const Trace& trace, const Value& value, double t0, double t1,
+                               int width) {
+  std::vector<double> t(trace.rows.size()), y(trace.rows.size());
+  for (size_t k = 0; k < trace.rows.size(); ++k) {
+    t[k] = trace.rows[k].t;
+    y[k] = value(trace.rows[k]);
+  }
+  return decimate(t, y, t0, t1, width);
+}
+
+// [low, high] of every curve, widened by margin x span on each side (a flat panel by
+// margin x its level, or by margin when that is 0).
+std::pair<double, double> y_range(const std::vector<Curve>& curves, double margin) {
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Curve& c : curves)
+    for (const Column& column : c.columns) {
+      low = std::min(low, column.min);
+      high = std::max(high, column.max);
     }
-    for (const PlotCase& c : cases)
-      for (const std::string& column : panel.columns) {
-        g << separator << gnuplot_quote(c.trace_csv.string()) << " using 't':'" << column
-          << "' with lines lw 2 title "
-          << gnuplot_quote(c.name.empty() ? column : c.name + " " + column);
-        separator = ", ";
+  if (!(low <= high)) return {-1.0, 1.0};
+  double span = high - low;
+  if (span <= 0) span = std::max(std::abs(high), 1.0);
+  return {low - margin * span, high + margin * span};
+}
+
+void append_number(std::string& out, double x) {
+  util::append_shortest_decimal(out, x);
+}
+
+// $name datablocks of the curve's lines and bands ("" when it has none of that kind).
+void write_data(std::string& out, const std::string& name, const Envelope& e) {
+  if (!e.lines.empty()) {
+    out += "$" + name + "_line << EOD\n";
+    for (const auto& line : e.lines) {
+      for (const LinePoint& p : line) {
+        append_number(out, p.t);
+        out += ' ';
+        append_number(out, p.y);
+        out += '\n';
       }
-    g << "\n";
+      out += '\n';  // a blank line breaks the polyline
+    }
+    out += "EOD\n";
+  }
+  if (!e.bands.empty()) {
+    out += "$" + name + "_band << EOD\n";
+    for (const auto& band : e.bands) {
+      for (const BandRow& b : band) {
+        append_number(out, b.t);
+        out += ' ';
+        append_number(out, b.low);
+        out += ' ';
+        append_number(out, b.high);
+        out += '\n';
+      }
+      out += '\n';
+    }
+    out += "EOD\n";
+  }
+}
+
+std::string screen(double px, double total) {
+  std::string out;
+  append_number(out, std::round(px) / total);
+  return out;
+}
+
+}  // namespace
+
+std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
+                        const std::string& title, TrackedSignal tracked, const PlotLayout& layout) {
+  const std::vector<PanelSpec> panels = panels_for(tracked);
+  const double height = layout.height(panels.size());
+  const double width = layout.width;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const Trace* trace : traces) {
+    t0 = std::min(t0, trace->rows.front().t);
+    t1 = std::max(t1, trace->rows.back().t);
+  }
+  const int columns = layout.plot_width();
+  const int plot_height = layout.panel_height;
+
+  std::string data;
+  std::ostringstream g;
+  g << "set multiplot title " << gnuplot_quote(title) << "\nset grid\nset xrange ["
+    << util::shortest_decimal(t0) << ":" << util::shortest_decimal(t1) << "]\n"
+    << "set lmargin at screen " << screen(layout.left, width) << "\nset rmargin at screen "
+    << screen(layout.left + layout.plot_width(), width) << "\n";
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const PanelSpec& panel = panels[i];
+    std::vector<Curve> curves;
+    for (size_t c = 0; c < cases.size(); ++c)
+      for (const SeriesSpec& s : panel.series) {
+        if (s.needs_estimate && !cases[c].estimate) continue;
+        curves.push_back({cases[c].name.empty() ? s.label : cases[c].name + " " + s.label,
+                          case_colours()[c % case_colours().size()],
+                          s.dash,
+                          columns_of(*traces[c], s.value, t0, t1, columns),
+                          false,
+                          {}});
+      }
+    if (panel.reference)  // last, drawn over the curves that reach it
+      curves.push_back({panel.reference_label,
+                        "black",
+                        2,
+                        columns_of(*traces.front(), panel.reference, t0, t1, columns),
+                        true,
+                        {}});
+    const auto [low, high] = y_range(curves, layout.margin);
+    const double pixel = (high - low) / plot_height;
+
+    const double top_px = layout.top + static_cast<double>(i) * (plot_height + layout.panel_gap);
+    g << "set tmargin at screen " << screen(height - top_px, height) << "\nset bmargin at screen "
+      << screen(height - top_px - plot_height, height) << "\nset yrange ["
+      << util::shortest_decimal(low) << ":" << util::shortest_decimal(high) << "]\nset ylabel "
+      << gnuplot_quote(panel.ylabel) << "\n"
+      << (i + 1 == panels.size() ? "set xlabel 't (s)'\n" : "unset xlabel\n")
+      << "set key at screen " << screen(layout.left + layout.plot_width() + 12, width) << ", "
+      << screen(height - top_px, height) << " left top Left reverse samplen 3\n";
+    // bands first, under every line; then the lines; the legend from key entries
+    std::string bands, lines, keys;
+    for (size_t k = 0; k < curves.size(); ++k) {
+      Curve& curve = curves[k];
+      curve.envelope = envelope(curve.columns, pixel);
+      const std::string name = "p" + std::to_string(i) + "c" + std::to_string(k);
+      write_data(data, name, curve.envelope);
+      const std::string colour = " lc rgb '" + curve.colour + "'";
+      if (!curve.envelope.bands.empty())
+        bands += "$" + name + "_band using 1:2:3 with filledcurves fc rgb '" + curve.colour +
+                 "' fs transparent solid 0.3 noborder notitle, ";
+      if (!curve.envelope.lines.empty())
+        lines += "$" + name + "_line using 1:2 with lines lw " + (curve.reference ? "1.5" : "2") +
+                 " dt " + std::to_string(curve.dash) + colour + " notitle, ";
+      const std::string key = "keyentry with lines lw 2 dt " + std::to_string(curve.dash) + colour +
+                              " title " + gnuplot_quote(curve.title) + ", ";
+      keys = curve.reference ? key + keys : keys + key;
+    }
+    std::string clauses = bands + lines + keys;
+    clauses.resize(clauses.size() - 2);
+    g << "plot " << clauses << "\n";
   }
   g << "unset multiplot\n";
-  gnuplot_png(png, 1200, 1000, g.str());
+  return data + g.str();
+}
+
+void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
+                const std::filesystem::path& png, const PlotLayout& layout) {
+  std::vector<Trace> read;  // traces read from their CSV, kept while the script is built
+  read.reserve(cases.size());
+  std::vector<const Trace*> traces;
+  for (const PlotCase& c : cases) {
+    if (!c.trace) read.push_back(read_trace_csv(c.trace_csv));
+    traces.push_back(c.trace ? c.trace : &read.back());
+    if (traces.back()->rows.size() < 2)
+      throw std::runtime_error(png.string() + ": a trace of " + c.name + " has under two rows");
+  }
+  gnuplot_png(png, layout.width, layout.height(panels_for(tracked).size()),
+              plot_script(cases, traces, title, tracked, layout));
 }
 
 }  // namespace sliderlab::report

@@ -1,5 +1,15 @@
-// Plots of runs with gnuplot (pngcairo): position and reference, velocity, friction
-// and its estimate, one curve per case on a shared time axis.
+// Plots of runs with gnuplot (pngcairo), one figure for one or several cases:
+//
+//   traces → per panel and case the series (p, v, forces, friction) → decimated to the
+//   panel's pixel columns (report/decimate.h) → a gnuplot script with the data inline
+//   → png
+//
+// Panels, on a shared time axis: position and r_p (position mode), velocity (and r_v in
+// velocity mode), force (u solid, u_delayed + F_comp dashed: what the actuator applies),
+// friction (F solid, F_hat dashed, only for a case whose observer ran). Every case keeps
+// one colour in every panel; references are black and dashed; the y range leaves a margin
+// around every curve; legends sit right of the panels; a chattering series is drawn as a
+// translucent min/max band under the lines.
 #pragma once
 
 #include <filesystem>
@@ -7,12 +17,15 @@
 #include <vector>
 
 #include "report/metrics.h"
+#include "report/trace.h"
 
 namespace sliderlab::report {
 
 struct PlotCase {
-  std::string name;
-  std::filesystem::path trace_csv;
+  std::string name;                 // legend prefix ("" for a single run)
+  std::filesystem::path trace_csv;  // read when trace is null
+  bool estimate = false;            // an observer or fixed compensation ran: draw F_hat
+  const Trace* trace = nullptr;     // the run's trace in memory (not owned)
 };
 
 bool plotting_available();  // gnuplot on PATH
@@ -24,8 +37,31 @@ std::string gnuplot_quote(const std::string& text);
 // std::runtime_error when gnuplot fails.
 void gnuplot_png(const std::filesystem::path& png, int width, int height,
                  const std::string& commands);
-// Writes png atomically; throws std::runtime_error when gnuplot fails.
+
+// The figure's size and the colours cases take, in order (cycling).
+struct PlotLayout {
+  int width = 1200;        // px
+  int panel_height = 230;  // px per panel
+  int left = 80;           // px left of the plot areas
+  int legend_width = 320;  // px right of the plot areas, for the legends
+  int top = 34;            // px above the first panel (title)
+  int bottom = 52;         // px below the last panel (t axis)
+  int panel_gap = 28;      // px between panels (tic labels)
+  double margin = 0.06;    // y range margin, a fraction of the data's span on each side
+  int height(size_t panels) const;
+  int plot_width() const { return width - left - legend_width; }
+};
+const std::vector<std::string>& case_colours();
+
+// The gnuplot commands (after the terminal) drawing the traces, one per case, in a figure
+// of layout's size. Every trace holds at least two rows.
+std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
+                        const std::string& title, TrackedSignal tracked,
+                        const PlotLayout& layout = {});
+
+// Writes png atomically; reads a case's trace_csv when it has no trace in memory.
+// Throws std::runtime_error when a trace cannot be read or gnuplot fails.
 void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
-                const std::filesystem::path& png);
+                const std::filesystem::path& png, const PlotLayout& layout = {});
 
 }  // namespace sliderlab::report
