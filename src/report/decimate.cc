@@ -11,7 +11,7 @@ std::vector<Column> decimate(std::span<const double> t, std::span<const double> 
   const double scale = static_cast<double>(width) / (t1 - t0);
   long current = -1;
   for (size_t k = 0; k < t.size() && k < y.size(); ++k) {
-    if (t[k] < t0 || t[k] > t1) continue;
+    if (t[k] < t0 || t[k] > t1 || !std::isfinite(y[k])) continue;
     const long index =
         std::min(static_cast<long>((t[k] - t0) * scale), static_cast<long>(width) - 1);
     if (index != current) {

@@ -25,8 +25,9 @@ struct Column {
 };
 
 // Splits [t0, t1] into `width` equal columns and summarises the samples in each (a
-// sample at t1 counts in the last column; samples outside [t0, t1] are skipped, as are
-// columns without samples). t increasing, t and y of one length, width > 0, t1 > t0.
+// sample at t1 counts in the last column; samples outside [t0, t1] or not finite, as a
+// diverged run's last, are skipped, as are columns without samples). t increasing, t and y of one
+// length, width > 0, t1 > t0.
 std::vector<Column> decimate(std::span<const double> t, std::span<const double> y, double t0,
                              double t1, int width);
 

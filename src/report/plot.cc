@@ -187,6 +187,7 @@ std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<co
     t0 = std::min(t0, trace->rows.front().t);
     t1 = std::max(t1, trace->rows.back().t);
   }
+  if (!(t1 > t0)) t1 = t0 + 1;  // a run stopped at its first tick still gets an axis
   const int columns = layout.plot_width();
   const int plot_height = layout.panel_height;
 
@@ -261,8 +262,9 @@ void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, Tr
   for (const PlotCase& c : cases) {
     if (!c.trace) read.push_back(read_trace_csv(c.trace_csv));
     traces.push_back(c.trace ? c.trace : &read.back());
-    if (traces.back()->rows.size() < 2)
-      throw std::runtime_error(png.string() + ": a trace of " + c.name + " has under two rows");
+    if (traces.back()->rows.empty())
+      throw std::runtime_error(png.string() + ": the trace of " +
+                               (c.name.empty() ? "the run" : c.name) + " is empty");
   }
   gnuplot_png(png, layout.width, layout.height(panels_for(tracked).size()),
               plot_script(cases, traces, title, tracked, layout));

@@ -54,7 +54,7 @@ struct PlotLayout {
 const std::vector<std::string>& case_colours();
 
 // The gnuplot commands (after the terminal) drawing the traces, one per case, in a figure
-// of layout's size. Every trace holds at least two rows.
+// of layout's size. Every trace holds at least one row.
 std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
                         const std::string& title, TrackedSignal tracked,
                         const PlotLayout& layout = {});

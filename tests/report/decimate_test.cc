@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace sliderlab::report {
@@ -121,6 +122,17 @@ TEST(Decimate, SamplesOutsideTheRangeAreSkipped) {
   EXPECT_EQ(columns[0].first, 1.0);
   EXPECT_EQ(columns[1].min, 2.0);
   EXPECT_EQ(columns[1].max, 3.0);  // t1 itself counts in the last column
+}
+
+TEST(Decimate, NonFiniteSamplesAreSkipped) {
+  // a diverged run's last row may hold an infinite force
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> t = {0.0, 0.5, 1.0};
+  const std::vector<double> y = {1.0, 2.0, inf};
+  const std::vector<Column> columns = decimate(t, y, 0.0, 1.0, 1);
+  ASSERT_EQ(columns.size(), 1u);
+  EXPECT_EQ(columns[0].max, 2.0);
+  EXPECT_EQ(columns[0].last, 2.0);
 }
 
 }  // namespace
