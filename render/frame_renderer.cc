@@ -193,7 +193,7 @@ void FrameRenderer::Impl::draw_chart_series(const StripChart& chart,
     glColor4d(color.r, color.g, color.b, 1);
     glBindBuffer(GL_ARRAY_BUFFER, buffers[i]);
     glVertexPointer(2, GL_FLOAT, 0, nullptr);
-    glDrawArrays(GL_LINE_STRIP, 0, 2 * columns);
+    glDrawArrays(GL_LINE_STRIP, 0, kChartVerticesPerColumn * columns);
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }

@@ -35,37 +35,55 @@ std::vector<float> chart_polyline(const report::Trace& trace, double TraceRow::*
                                   double end, const PixelRect& plot, const Range& range) {
   const int columns = std::max(plot.width, 1);
   const double slice = (end - start) / columns;
+  const bool held = is_held(field);
+  // the value in effect at each column's left edge (entry) and right edge (exit), and the
+  // extremes in between in the order they occur
   struct Bin {
-    double lo, hi, t_lo, t_hi;
+    double entry, exit, lo, hi, t_lo, t_hi;
+    void add(double value, double t) {
+      if (value < lo) {
+        lo = value;
+        t_lo = t;
+      }
+      if (value > hi) {
+        hi = value;
+        t_hi = t;
+      }
+    }
   };
-  // each column starts from the trace at its middle, so a column no row falls in still
-  // joins its neighbours
   std::vector<Bin> bins(static_cast<size_t>(columns));
+  auto row = std::lower_bound(trace.rows.begin(), trace.rows.end(), start,
+                              [](const TraceRow& r, double time) { return r.t < time; });
+  double carried = sample_at(trace, start).*field;
   for (int c = 0; c < columns; ++c) {
-    const double t = start + (c + 0.5) * slice;
-    const double value = sample_at(trace, t).*field;
-    bins[static_cast<size_t>(c)] = {value, value, t, t};
-  }
-  for (const TraceRow& row : trace.rows) {
-    if (row.t < start || row.t > end) continue;
-    const int c = std::clamp(static_cast<int>((row.t - start) / slice), 0, columns - 1);
-    Bin& bin = bins[static_cast<size_t>(c)];
-    const double value = row.*field;
-    if (value < bin.lo) bin = {value, bin.hi, row.t, bin.t_hi};
-    if (value > bin.hi) bin = {bin.lo, value, bin.t_lo, row.t};
+    const double left = start + c * slice;
+    const double right = c + 1 == columns ? end : left + slice;
+    // a force is held from its row on, so a column enters with the value its left
+    // neighbour left in effect; a state is read at the edges
+    const double entry = held ? carried : sample_at(trace, left).*field;
+    Bin bin{entry, entry, entry, entry, left, left};
+    for (; row != trace.rows.end() && (row->t < right || (c + 1 == columns && row->t <= end));
+         ++row) {
+      bin.add((*row).*field, row->t);
+      bin.exit = (*row).*field;
+    }
+    if (!held) bin.exit = sample_at(trace, right).*field;
+    bin.add(bin.exit, right);
+    carried = bin.exit;
+    bins[static_cast<size_t>(c)] = bin;
   }
   const auto to_y = [&](double value) {
     const double share = std::clamp((value - range.lo) / (range.hi - range.lo), 0.0, 1.0);
     return static_cast<float>(plot.y + plot.height - share * plot.height);
   };
   std::vector<float> xy;
-  xy.reserve(static_cast<size_t>(columns) * 4);
+  xy.reserve(static_cast<size_t>(columns) * 2 * kChartVerticesPerColumn);
   for (int c = 0; c < columns; ++c) {
     const Bin& bin = bins[static_cast<size_t>(c)];
     const float x = static_cast<float>(plot.x + c + 0.5);
     const bool low_first = bin.t_lo <= bin.t_hi;
-    xy.insert(xy.end(),
-              {x, to_y(low_first ? bin.lo : bin.hi), x, to_y(low_first ? bin.hi : bin.lo)});
+    xy.insert(xy.end(), {x, to_y(bin.entry), x, to_y(low_first ? bin.lo : bin.hi), x,
+                         to_y(low_first ? bin.hi : bin.lo), x, to_y(bin.exit)});
   }
   return xy;
 }

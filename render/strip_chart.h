@@ -2,8 +2,12 @@
 // to the plot's pixel columns.
 //
 //   column c covers t in [start + c·w, start + (c+1)·w), w = (end - start) / plot width;
-//   it draws a vertical line from the slice's first extreme to its second (min and max in
-//   the order they occur), so spikes narrower than a pixel survive and the line stays joined
+//   it draws a vertical line at the column's centre through four values: the one in effect
+//   at its left edge, its first extreme, its second (min and max in the order they occur)
+//   and the one in effect at its right edge, where the next column starts. So spikes
+//   narrower than a pixel survive, neighbouring columns join with a horizontal segment at
+//   a value that occurred, and a force (held over its tick: trace_sample) is drawn as the
+//   steps it is, never through a value between two ticks' forces
 //
 // No GL: the polylines are built once per render, then uploaded and drawn up to the
 // frame's cursor column by frame_renderer.
@@ -28,8 +32,10 @@ struct Range {
 Range value_range(const std::vector<Lane>& lanes, double start, double end,
                   std::initializer_list<double report::TraceRow::*> fields, double minimum_span);
 
-// Two vertices (x, y in image px) per plot column of the field over [start, end] (s);
-// values map linearly from range onto the plot's height (hi at the top), clamped to it.
+inline constexpr int kChartVerticesPerColumn = 4;
+
+// kChartVerticesPerColumn vertices (x, y in image px) per plot column of the field over [start,
+// end] (s); values map linearly from range onto the plot's height (hi at the top), clamped to it.
 std::vector<float> chart_polyline(const report::Trace& trace, double report::TraceRow::*field,
                                   double start, double end, const PixelRect& plot,
                                   const Range& range);

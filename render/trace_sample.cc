@@ -6,28 +6,40 @@
 namespace sliderlab::render {
 namespace {
 
-constexpr std::array<double report::TraceRow::*, 13> kFields = {
-    &report::TraceRow::t,     &report::TraceRow::r_p,       &report::TraceRow::r_v,
-    &report::TraceRow::v_ref, &report::TraceRow::p,         &report::TraceRow::v,
-    &report::TraceRow::u,     &report::TraceRow::u_delayed, &report::TraceRow::F,
-    &report::TraceRow::F_hat, &report::TraceRow::a_hat,     &report::TraceRow::d,
-    &report::TraceRow::F_comp};
-static_assert(kFields.size() == report::kTraceColumns.size(), "interpolate every column");
+using report::TraceRow;
+
+constexpr std::array<double TraceRow::*, 6> kStates = {
+    &TraceRow::r_p, &TraceRow::r_v, &TraceRow::v_ref, &TraceRow::p, &TraceRow::v, &TraceRow::t};
+constexpr std::array<double TraceRow::*, 7> kForces = {
+    &TraceRow::u,     &TraceRow::u_delayed, &TraceRow::F,     &TraceRow::F_hat,
+    &TraceRow::a_hat, &TraceRow::d,         &TraceRow::F_comp};
+static_assert(kStates.size() + kForces.size() == report::kTraceColumns.size(),
+              "every column is a state or a force");
+
+// A frame time computed as start + k·step may miss a row's time by rounding.
+constexpr double kOnRow = 1e-9;  // of the tick
 
 }  // namespace
 
-report::TraceRow sample_at(const report::Trace& trace, double t) {
+bool is_held(double TraceRow::*field) {
+  return std::find(kForces.begin(), kForces.end(), field) != kForces.end();
+}
+
+TraceRow sample_at(const report::Trace& trace, double t) {
   const auto& rows = trace.rows;
   if (t <= rows.front().t) return rows.front();
   if (t >= rows.back().t) return rows.back();
-  const auto after =
-      std::upper_bound(rows.begin(), rows.end(), t,
-                       [](double time, const report::TraceRow& row) { return time < row.t; });
-  const report::TraceRow& b = *after;
-  const report::TraceRow& a = *(after - 1);
-  const double weight = (t - a.t) / (b.t - a.t);
-  report::TraceRow row;
-  for (const auto field : kFields) row.*field = a.*field + weight * (b.*field - a.*field);
+  auto after = std::upper_bound(rows.begin(), rows.end(), t,
+                                [](double time, const TraceRow& row) { return time < row.t; });
+  if (after != rows.end() && after->t - t <= kOnRow * (after->t - (after - 1)->t)) {
+    if (after + 1 == rows.end()) return *after;
+    ++after;  // t is on the row `after` (up to rounding): read that row
+  }
+  const TraceRow& b = *after;
+  const TraceRow& a = *(after - 1);
+  const double weight = std::max(0.0, (t - a.t) / (b.t - a.t));
+  TraceRow row = a;  // the forces over [a.t, b.t)
+  for (const auto field : kStates) row.*field = a.*field + weight * (b.*field - a.*field);
   row.t = t;
   return row;
 }

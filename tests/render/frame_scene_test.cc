@@ -157,6 +157,35 @@ TEST_F(FrameSceneTest, HudAndTitleCarryTheSample) {
   }
 }
 
+TEST(FrameScene, HudShowsAChatteringForceAsItWas) {
+  // F alternates +6 / -6 N every 1 ms tick; frames at 30 fps fall between rows. Linear
+  // interpolation printed values in between (F -2.000 N): every frame must read +-6.000.
+  report::Trace trace = ramp_trace(0, 0.1, 0.5, 0, 0, 0);
+  trace.rows.clear();
+  for (int k = 0; k <= 2000; ++k) {
+    report::TraceRow row;
+    row.t = k * 1e-3;
+    row.F = row.F_hat = row.u = row.u_delayed = k % 2 == 0 ? 6 : -6;
+    trace.rows.push_back(row);
+  }
+  RenderOptions options = small_frames();
+  options.fps = 30;
+  const SceneBuilder builder({{"chatter", trace}}, options);
+  const Timeline& timeline = builder.timeline();
+  ASSERT_GT(timeline.frames, 50);
+  FrameScene scene;
+  for (int frame = 0; frame < timeline.frames; ++frame) {
+    builder.build(timeline.time(frame), scene);
+    const LaneScene& lane = scene.lanes[0];
+    ASSERT_TRUE(lane.now.F == 6 || lane.now.F == -6) << timeline.time(frame);
+    const std::string value = printed("%+9.3f N", lane.now.F);
+    EXPECT_TRUE(value == "   +6.000 N" || value == "   -6.000 N") << value;
+    EXPECT_TRUE(has_text(scene.over, "F  " + value)) << timeline.time(frame);
+    EXPECT_TRUE(has_text(scene.over, "F\u0302  " + printed("%+9.3f N", lane.now.F_hat)));
+    EXPECT_EQ(std::abs(lane.command.force), 6);
+  }
+}
+
 TEST_F(FrameSceneTest, ChartCursorsSweepThePlotFromStartToEnd) {
   const Timeline& timeline = builder_->timeline();
   for (size_t lane = 0; lane < 3; ++lane) {
@@ -177,7 +206,7 @@ TEST_F(FrameSceneTest, ChartsShareOneRangeOverLanes) {
     EXPECT_EQ(lane.friction.range.hi, charts[0].friction.range.hi);
     ASSERT_EQ(lane.position.series.size(), 2u);
     EXPECT_EQ(lane.position.series[0].xy.size(),
-              4u * static_cast<size_t>(lane.position.plot.width));
+              2u * kChartVerticesPerColumn * static_cast<size_t>(lane.position.plot.width));
   }
   // F spans 0 .. 6 N over the lanes
   EXPECT_LT(charts[0].friction.range.lo, 0);

@@ -1,7 +1,8 @@
 // The strip charts' promises on synthetic traces: the range covers every value in the
-// window plus 8 % each side and never less than the minimum span; a polyline has two
+// window plus 8 % each side and never less than the minimum span; a polyline has four
 // vertices per column at the column centres, maps range.hi to the plot's top and range.lo
-// to its bottom, and keeps a one-row spike that falls between column centres.
+// to its bottom, keeps a one-row spike that falls between column centres, and draws a
+// force held over its tick as steps through values that occurred only.
 #include "render/strip_chart.h"
 
 #include <gtest/gtest.h>
@@ -49,17 +50,20 @@ TEST(StripChart, PolylineMapsTheRangeOntoThePlot) {
   // p ramps 0 .. 0.4 m over 2 s: each column holds about 2 rows
   const report::Trace trace = ramp_trace(0, 0.2, 0, 0, 0, 0);
   const std::vector<float> xy = chart_polyline(trace, &report::TraceRow::p, 0, 2, plot, range);
-  ASSERT_EQ(xy.size(), 4u * 100);
+  constexpr size_t kFloats = 2 * kChartVerticesPerColumn;
+  ASSERT_EQ(xy.size(), kFloats * 100);
   for (int c = 0; c < 100; ++c) {
-    const size_t i = 4 * static_cast<size_t>(c);
-    EXPECT_FLOAT_EQ(xy[i], static_cast<float>(10 + c + 0.5));
-    EXPECT_FLOAT_EQ(xy[i + 2], static_cast<float>(10 + c + 0.5));
-    // a rising ramp: the low end first, and y grows downwards
-    EXPECT_GE(xy[i + 1], xy[i + 3]);
-    const double t_middle = (c + 0.5) * 0.02;
-    const float y_middle = static_cast<float>(70 - 0.2 * t_middle * 50);
-    EXPECT_LE(xy[i + 3], y_middle + kFloatPixel);
-    EXPECT_GE(xy[i + 1], y_middle - kFloatPixel);
+    const size_t i = kFloats * static_cast<size_t>(c);
+    for (size_t v = 0; v < kFloats; v += 2)
+      EXPECT_FLOAT_EQ(xy[i + v], static_cast<float>(10 + c + 0.5));
+    // a rising ramp: entry at the column's left edge, exit at its right, y grows downwards
+    const auto y_at = [](double t) { return static_cast<float>(70 - 0.2 * t * 50); };
+    EXPECT_NEAR(xy[i + 1], y_at(c * 0.02), kFloatPixel);
+    EXPECT_NEAR(xy[i + 7], y_at((c + 1) * 0.02), kFloatPixel);
+    EXPECT_GE(xy[i + 3], xy[i + 5]);  // the low end first
+    if (c > 0) {
+      EXPECT_FLOAT_EQ(xy[i + 1], xy[i - 1]) << "joined to the left neighbour";
+    }
   }
   // out-of-range values clamp to the plot's edges
   const std::vector<float> high =
@@ -81,6 +85,33 @@ TEST(StripChart, PolylineKeepsASpikeNarrowerThanAColumn) {
   float top = 100;
   for (size_t i = 1; i < xy.size(); i += 2) top = std::min(top, xy[i]);
   EXPECT_FLOAT_EQ(top, 0.0f) << "the spike reaches the plot's top";
+}
+
+TEST(StripChart, HeldForceIsDrawnAsStepsThroughValuesThatOccurred) {
+  // F alternates +6, -6 from row to row (every 10 ms); 500 columns over 2 s: 2.5 columns a
+  // row, so most columns fall inside one tick. Linear interpolation drew the ramps between
+  // ticks (0 N at the middle); every vertex must sit at +6 or -6.
+  report::Trace trace = ramp_trace(0, 0, 0, 0, 0, 0);
+  for (size_t k = 0; k < trace.rows.size(); ++k) trace.rows[k].F = k % 2 == 0 ? 6 : -6;
+  const PixelRect plot{0, 0, 500, 120};
+  const Range range{-12, 12};
+  const std::vector<float> xy = chart_polyline(trace, &report::TraceRow::F, 0, 2, plot, range);
+  const float y_plus = 120 - 120 * 18.0f / 24;
+  const float y_minus = 120 - 120 * 6.0f / 24;
+  int plus = 0;
+  for (size_t i = 1; i < xy.size(); i += 2) {
+    ASSERT_TRUE(xy[i] == y_plus || xy[i] == y_minus) << "vertex " << i / 2 << " at y " << xy[i];
+    plus += xy[i] == y_plus;
+  }
+  EXPECT_GT(plus, 0);
+  // a column inside one tick holds one value: column 1 covers [4, 8) ms of the +6 row
+  EXPECT_EQ(xy[8 + 1], y_plus);
+  EXPECT_EQ(xy[8 + 3], y_plus);
+  EXPECT_EQ(xy[8 + 5], y_plus);
+  EXPECT_EQ(xy[8 + 7], y_plus);
+  // the column holding the row at 10 ms enters at +6 and leaves at -6
+  EXPECT_EQ(xy[16 + 1], y_plus);
+  EXPECT_EQ(xy[16 + 7], y_minus);
 }
 
 TEST(StripChart, PlotLeavesRoomForLabelsInsideThePanel) {
