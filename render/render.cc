@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <regex>
@@ -13,6 +15,8 @@
 #include "render/ffmpeg_pipe.h"
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
+#include "render/image.h"
+#include "util/atomic_file.h"
 
 namespace sliderlab::render {
 namespace {
@@ -100,6 +104,56 @@ std::string lane_label(const fs::path& dir) {
   return label.empty() ? "run" : label;
 }
 
+std::string seconds(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", t);
+  return text;
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells(1);
+  for (const char c : line)
+    if (c == ',')
+      cells.emplace_back();
+    else if (c != '\r')
+      cells.back() += c;
+  return cells;
+}
+
+// The kept points of a sweep folder, labelled with their grid values from sweep.csv: its
+// columns before the first metric ("iae") are the grid keys, row i is point_i.
+std::vector<Lane> load_sweep(const fs::path& dir) {
+  std::vector<std::string> points;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && name.rfind("point_", 0) == 0 &&
+        fs::exists(entry.path() / "trace.csv"))
+      points.push_back(name);
+  }
+  if (points.empty())
+    throw std::runtime_error(dir.string() +
+                             ": a sweep folder with no kept traces (no point_NNN/trace.csv); run "
+                             "the sweep with --traces to render its points");
+  std::sort(points.begin(), points.end());
+  std::ifstream csv(dir / "sweep.csv");
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = split_csv_line(line);
+  const size_t keys =
+      static_cast<size_t>(std::find(header.begin(), header.end(), "iae") - header.begin());
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(csv, line)) rows.push_back(split_csv_line(line));
+  std::vector<Lane> lanes;
+  for (const std::string& name : points) {
+    std::string label = name;
+    const size_t index = std::strtoul(name.c_str() + 6, nullptr, 10);
+    if (keys < header.size() && index < rows.size() && rows[index].size() > keys)
+      for (size_t k = 0; k < keys; ++k) label += " " + header[k] + "=" + rows[index][k];
+    lanes.push_back({label, report::read_trace_csv(dir / name / "trace.csv")});
+  }
+  return lanes;
+}
+
 int png_thread_count() {
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
 }
@@ -168,6 +222,31 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
   return result;
 }
 
+void validate_snapshot(const std::vector<Lane>& lanes, const RenderOptions& options, double t) {
+  RenderOptions frame = options;
+  frame.png = frame.video = false;
+  const Timeline timeline = make_timeline(lanes, frame);
+  if (!(t >= timeline.start && t <= timeline.end))
+    throw std::runtime_error("render: --at " + seconds(t) +
+                             " s is outside the traces' time range [" + seconds(timeline.start) +
+                             ", " + seconds(timeline.end) + "] s");
+}
+
+void render_snapshot(const std::vector<Lane>& lanes, const RenderOptions& options, double t,
+                     const fs::path& png) {
+  validate_snapshot(lanes, options, t);
+  if (png.has_parent_path() && !fs::is_directory(png.parent_path()))
+    throw std::runtime_error(png.parent_path().string() + ": no such directory");
+  RenderOptions frame = options;
+  frame.png = frame.video = false;
+  FrameRenderer renderer(lanes, frame);
+  Image image;
+  renderer.render(t, image);
+  util::StagedPath staged(png);
+  write_png(image, staged.temporary());
+  staged.commit();
+}
+
 std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
   std::vector<Lane> lanes;
   for (const fs::path& dir : dirs) {
@@ -195,6 +274,11 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       if (lanes.size() == before)
         throw std::runtime_error((dir / "comparison.csv").string() +
                                  ": no case subdirectory holds a trace.csv");
+      continue;
+    }
+    if (!fs::exists(dir / "trace.csv") && fs::exists(dir / "sweep.csv")) {
+      const std::vector<Lane> points = load_sweep(dir);
+      lanes.insert(lanes.end(), points.begin(), points.end());
       continue;
     }
     if (!fs::exists(dir)) throw std::runtime_error(dir.string() + ": no such directory");

@@ -54,10 +54,24 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
 // Checks lanes and options as render_lanes does, without rendering; throws the same errors.
 void validate_render(const std::vector<Lane>& lanes, const RenderOptions& options);
 
+// Renders the one frame at sim time t (s) to the PNG file `png` (written under a temporary
+// name and renamed into place); the charts span the timeline the options give, as in a
+// render_lanes frame at t. t must lie in that timeline's [start, end]: else, or when the
+// lanes or options are bad, throws std::runtime_error with a one-line message and writes
+// nothing. options.out_dir, png and video are not used.
+// Checks what render_snapshot checks, without rendering; throws the same errors.
+void validate_snapshot(const std::vector<Lane>& lanes, const RenderOptions& options, double t);
+void render_snapshot(const std::vector<Lane>& lanes, const RenderOptions& options, double t,
+                     const std::filesystem::path& png);
+
 // Reads the lanes of run directories: each holds trace.csv and becomes a lane labelled with
 // its last path component. A compare output directory (comparison.csv plus one subdirectory
 // per case) expands into its cases: no_friction, uncompensated, compensated, then any other
-// case subdirectories in name order. Throws std::runtime_error naming the bad file.
+// case subdirectories in name order. A sweep output directory (sweep.csv plus point_NNN/
+// for the points whose traces were kept, `sweep --traces`) expands into its kept points in
+// point order, each labelled with its name and grid values ("point_001 observer.k=5"); one
+// with no kept trace is an error that says to run the sweep with --traces. Throws
+// std::runtime_error naming the bad file.
 std::vector<Lane> load_lanes(const std::vector<std::filesystem::path>& dirs);
 
 }  // namespace sliderlab::render

@@ -173,6 +173,36 @@ TEST(RenderOutput, RunDirsAreLanesLabelledByFolder) {
   EXPECT_FALSE(fs::exists(dirs[0] / "render"));
 }
 
+TEST(RenderOutput, SweepDirBecomesItsKeptPointsLabelledWithTheirGridValues) {
+  ScratchDir scratch;
+  const fs::path sweep = scratch.path() / "sweep";
+  fs::create_directories(sweep);
+  std::ofstream(sweep / "sweep.csv") << "observer.k,observer.mu,iae,diverged\n"
+                                     << "1,1.2,0.5,false\n5,1.2,0.4,false\n20,1.5,0.3,false\n";
+  const std::vector<Lane> lanes = three_lanes();
+  // points 0 and 2 kept, given out of order on disk
+  for (const char* point : {"point_002", "point_000"}) {
+    fs::create_directories(sweep / point);
+    report::write_trace_csv(lanes[0].trace, sweep / point / "trace.csv");
+  }
+  const std::vector<Lane> loaded = load_lanes({sweep});
+  ASSERT_EQ(loaded.size(), 2u);
+  EXPECT_EQ(loaded[0].label, "point_000 observer.k=1 observer.mu=1.2");
+  EXPECT_EQ(loaded[1].label, "point_002 observer.k=20 observer.mu=1.5");
+  EXPECT_EQ(loaded[1].trace.rows.size(), lanes[0].trace.rows.size());
+
+  // none kept: the error says how to keep them
+  fs::remove_all(sweep / "point_000");
+  fs::remove_all(sweep / "point_002");
+  try {
+    load_lanes({sweep});
+    ADD_FAILURE() << "a sweep folder without traces loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("run the sweep with --traces"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RenderOutput, MissingTraceIsAOneLineErrorAndNoFrames) {
   ScratchDir scratch;
   fs::create_directories(scratch.path() / "empty_run");
