@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/label_placement.h"
 #include "render/trace_sample.h"
 
 namespace sliderlab::render {
@@ -226,12 +227,25 @@ void SceneBuilder::build_labels(int index, const LaneScene& scene, Painter2D& ov
   const PixelRect rect = layout_.scene_rect(index);
   const int px = fonts_.pixel_height(small_face_);
   const double ascent = fonts_.ascent(small_face_);
+  const auto image_box = [&](const Vec3& lo, const Vec3& hi) {
+    TextBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const double x : {lo.x, hi.x})
+      for (const double y : {lo.y, hi.y})
+        for (const double z : {lo.z, hi.z}) {
+          const ImagePoint p = layout_.project(index, {x, y, z});
+          box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x),
+                 std::max(box.y1, p.y)};
+        }
+    return box;
+  };
 
-  // the lane's name goes in the top-left corner; labels keep clear of it
+  // the lane's name goes in the top-left corner; labels keep clear of it and of the slider
   const int title_px = fonts_.pixel_height(title_face_);
   const double pad = 0.35 * title_px;
   const double title_right = rect.x + over.text_width(title_face_, scene.label) + 2 * pad;
   const double title_bottom = rect.y + title_px + pad;
+  std::vector<TextBox> taken = {{double(rect.x), double(rect.y), title_right, title_bottom},
+                                image_box(scene.slider.lo, scene.slider.hi)};
 
   // values of the scale's major ticks, under the base plate where there is room
   const double base_bottom = -props.rail_height - props.base_height;
@@ -241,24 +255,44 @@ void SceneBuilder::build_labels(int index, const LaneScene& scene, Painter2D& ov
        x += major_step) {
     const ImagePoint foot = layout_.project(index, {x, base_bottom, half_base});
     const double baseline = foot.y + 2 + ascent;
-    if (baseline > rect.y + rect.height - 1) break;
+    if (baseline - ascent + px > rect.y + rect.height) break;
     const std::string text = format("%.3g", std::abs(x) < 1e-9 * major_step ? 0.0 : x);
-    over.text(small_face_, foot.x - 0.5 * over.text_width(small_face_, text), baseline, text,
-              rgba8(kDimText));
+    const double width = over.text_width(small_face_, text);
+    const double left = foot.x - 0.5 * width;
+    const TextBox box{left, baseline - ascent, left + width, baseline - ascent + px};
+    if (std::any_of(taken.begin(), taken.end(),
+                    [&](const TextBox& o) { return box.intersects(o); }))
+      continue;
+    over.text(small_face_, left, baseline, text, rgba8(kDimText));
+    taken.push_back(box);
   }
 
-  // beside each arrow's tip, on the side it points to, kept inside the view; the friction
-  // arrows show the force on the body (-F), their labels show F as the HUD does
+  // beside each arrow's tip, on the side it points to, else at the free spot nearest that
+  // (clear of the title, the slider, the scale's values, the labels before it and, where
+  // there is room, the arrows); the friction arrows show the force on the body (-F), their
+  // labels show F as the HUD does
+  std::vector<TextBox> arrows;
+  for (const Arrow* arrow : {&scene.command, &scene.friction, &scene.estimate}) {
+    const double half = 0.5 * arrow->thickness;
+    const double x0 = std::min(arrow->x0, arrow->x0 + arrow->length);
+    const double x1 = std::max(arrow->x0, arrow->x0 + arrow->length);
+    arrows.push_back(image_box({x0, arrow->y - 2 * half, -half}, {x1, arrow->y + 2 * half, half}));
+  }
+  const TextBox bounds{rect.x + 2.0, double(rect.y), rect.x + rect.width - 2.0,
+                       double(rect.y + rect.height)};
   const auto label = [&](const char* name, double value, const Arrow& arrow) {
     const ImagePoint tip = layout_.project(index, {arrow.x0 + arrow.length, arrow.y, 0});
     const std::string text = std::string(name) + format(" %.2f N", value);
     const double width = over.text_width(small_face_, text);
-    const double baseline = tip.y + 0.35 * ascent;
-    const bool beside_title = baseline - ascent < title_bottom;
-    const double left_limit = (beside_title ? title_right : rect.x) + 2.0;
-    double x = arrow.length >= 0 ? tip.x + 0.4 * px : tip.x - 0.4 * px - width;
-    x = std::clamp(x, left_limit, std::max(left_limit, rect.x + rect.width - width - 2));
-    over.text(small_face_, x, baseline, text, rgba8(arrow.color));
+    const double x = arrow.length >= 0 ? tip.x + 0.4 * px : tip.x - 0.4 * px - width;
+    const double y = tip.y + 0.35 * ascent - ascent;
+    std::vector<TextBox> avoid = taken;
+    avoid.insert(avoid.end(), arrows.begin(), arrows.end());
+    std::optional<TextBox> spot = place_box(width, px, x, y, bounds, avoid, 1.0);
+    if (!spot) spot = place_box(width, px, x, y, bounds, taken, 1.0);
+    if (!spot) return;  // no room in this view: the HUD carries F and F̂
+    over.text(small_face_, spot->x0, spot->y0 + ascent, text, rgba8(arrow.color));
+    taken.push_back(*spot);
   };
   label("u", scene.command.force, scene.command);
   label("F", scene.now.F, scene.friction);

@@ -68,8 +68,13 @@ SceneLayout::SceneLayout(int width, int height, int lanes, double x_min, double 
                              " lanes");
   lane_height_ = height / lanes;
   scene_height_ = static_cast<int>(std::lround(lane_height_ * kSceneShare));
-  hud_font_px_ = std::clamp(static_cast<int>(std::lround(lane_height_ * 0.075)), 8, 30);
-  small_font_px_ = std::clamp(static_cast<int>(std::lround(hud_font_px_ * 0.8)), 7, 24);
+  // readable down to 640x360 with three lanes (kMinFontPx), but never more HUD lines than
+  // the view's height holds
+  const int hud_fit = static_cast<int>(scene_height_ / 6.4);
+  hud_font_px_ = std::min(
+      std::clamp(static_cast<int>(std::lround(lane_height_ * 0.075)), kMinFontPx, 30), hud_fit);
+  small_font_px_ = std::min(
+      std::clamp(static_cast<int>(std::lround(hud_font_px_ * 0.8)), kMinFontPx, 24), hud_font_px_);
   // 16 monospace cells (about 0.6 em each) plus padding: "F̂     -12.345 N"
   hud_width_ = std::min(static_cast<int>(std::lround(hud_font_px_ * (0.61 * 16 + 1.0))), width / 3);
 

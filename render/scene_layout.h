@@ -51,7 +51,11 @@ struct Props {
   double pointer_half_width = 0;
 };
 
-using Matrix4 = std::array<double, 16>;  // column-major, as glLoadMatrixd takes it
+using Matrix4 = std::array<double, 16>;
+
+// The smallest font a frame uses while its lanes have room for it (a 640x360 frame of three
+// lanes does): px, DejaVu Sans Mono.
+inline constexpr int kMinFontPx = 10;  // column-major, as glLoadMatrixd takes it
 
 class SceneLayout {
  public:
