@@ -13,7 +13,13 @@ Range value_range(const std::vector<Lane>& lanes, double start, double end,
                   std::initializer_list<double TraceRow::*> fields, double minimum_span) {
   double lo = INFINITY;
   double hi = -INFINITY;
-  for (const Lane& lane : lanes)
+  for (const Lane& lane : lanes) {
+    // what the charts draw at their left edge: a force held from a row before start
+    const TraceRow first = sample_at(lane.trace, start);
+    for (const auto field : fields) {
+      lo = std::min(lo, first.*field);
+      hi = std::max(hi, first.*field);
+    }
     for (const TraceRow& row : lane.trace.rows) {
       if (row.t < start || row.t > end) continue;
       for (const auto field : fields) {
@@ -21,6 +27,7 @@ Range value_range(const std::vector<Lane>& lanes, double start, double end,
         hi = std::max(hi, row.*field);
       }
     }
+  }
   if (!(hi >= lo)) lo = hi = 0;  // no row inside the window
   if (hi - lo < minimum_span) {
     const double middle = 0.5 * (lo + hi);

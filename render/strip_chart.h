@@ -26,7 +26,8 @@ struct Range {
   double hi = 0;
 };
 
-// The range of the fields over every lane's rows in [start, end] (s), widened about its
+// The range of the fields over every lane's rows in [start, end] (s) and their values at
+// start (a force held from an earlier row), widened about its
 // middle to at least minimum_span and padded by 8 % each side so lines clear the frame.
 // Shared over lanes so the charts compare at a glance.
 Range value_range(const std::vector<Lane>& lanes, double start, double end,

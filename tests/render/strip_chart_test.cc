@@ -37,6 +37,15 @@ TEST(StripChart, RangeSpansEveryLaneAndField) {
   EXPECT_NEAR(range.hi, 3 + 0.08 * 4, kRounding);
 }
 
+TEST(StripChart, RangeHoldsAForceCarriedInFromBeforeTheWindow) {
+  // F is 5 N over the tick [0.49, 0.50) s only; a chart from 0.495 s draws it at its left
+  // edge, so the range must reach it (the rows inside the window are all 0)
+  std::vector<Lane> lanes = {{"a", ramp_trace(0, 0, 0, 0, 0, 0)}};
+  lanes[0].trace.rows[49].F = 5;
+  const Range range = value_range(lanes, 0.495, 2, {&report::TraceRow::F}, 0.01);
+  EXPECT_NEAR(range.hi, 5 + 0.08 * 5, kRounding);
+}
+
 TEST(StripChart, FlatSignalGetsTheMinimumSpanAroundIt) {
   const std::vector<Lane> lanes = {{"a", ramp_trace(0, 0, 0, 0, 6, 6)}};
   const Range range = value_range(lanes, 0, 2, {&report::TraceRow::F}, 0.01);
