@@ -7,6 +7,8 @@
 #include "cli/exit_codes.h"
 #include "report/comparison.h"
 #include "report/plot.h"
+#include "scenario/describe.h"
+#include "scenario/unused.h"
 #include "util/atomic_file.h"
 
 namespace sliderlab::cli {
@@ -28,6 +30,14 @@ std::string seconds_or_dash(const std::optional<double>& t) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f s", *t);
   return buffer;
+}
+
+// one stated warning per given key that no run reads (on stderr, even with --quiet)
+void warn_unused(const std::vector<Run>& runs) {
+  std::vector<const scenario::Scenario*> scenarios;
+  for (const Run& run : runs) scenarios.push_back(&run.scenario);
+  for (const scenario::UnusedKey& u : scenario::unused_in_all(scenarios))
+    std::cerr << scenario::warning_line(u) << "\n";
 }
 
 }  // namespace
@@ -95,6 +105,7 @@ fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
       options.out.empty() ? fs::path("out") / (first.name + command.folder_suffix) : options.out;
   // designs are checked while loading; building here catches the rest before any output
   for (const Run& run : runs) scenario::build_simulation(run.scenario);
+  warn_unused(runs);
 #ifdef SLIDERLAB_HAVE_RENDER
   if (options.render) {
     // the render options, checked against a stand-in trace of the run's length
@@ -137,12 +148,7 @@ void print_summary(const Run& run, const fs::path& dir) {
   const bool position = m.tracked == report::TrackedSignal::position;
   std::printf("%s%s%s\n", s.name.c_str(), run.name.empty() ? "" : " / ", run.name.c_str());
   if (!s.description.empty()) std::printf("  %s\n", s.description.c_str());
-  std::printf("  %s, %s friction (%s), observer %s, %.4g s at dt = %.4g s\n",
-              s.controller_type == scenario::ControllerType::open_loop ? "open-loop drive"
-              : position                                               ? "position control"
-                                                                       : "velocity control",
-              s.friction_model.c_str(), std::string(util::enum_name(s.zero_speed)).c_str(),
-              s.observer_enabled ? "on" : "off", s.duration, s.dt);
+  std::printf("  %s, %.4g s at dt = %.4g s\n", scenario::describe_run(s).c_str(), s.duration, s.dt);
   std::printf("  IAE %.5g   ISE %.5g", m.iae, m.ise);
   if (m.overshoot_pct)
     std::printf("   settling (2 %%) %s   overshoot %.3g %%",

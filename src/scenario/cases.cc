@@ -32,7 +32,8 @@ const Case* find_case(std::string_view name) {
 
 LoadOptions with_case(LoadOptions base, const Case& c) {
   base.overrides = c.keys;
-  base.overrides_source = "case " + c.name;
+  base.overrides_source = "case '" + c.name + "'";
+  base.overrides_hint = "drop the key or pick cases with --cases";
   return base;
 }
 

@@ -1,6 +1,6 @@
 // Compare cases: named variations of one scenario, each a few keys set over it.
 //
-//   scenario file + command line + case keys (winning over both) → the case's Scenario
+//   scenario file + command line + case keys (winning over the file) → the case's Scenario
 //
 // A case is domain data, not a command-line choice: `sliderlab compare` runs them side by
 // side, a compare folder holds one subfolder per case name, and the order below is the
@@ -32,8 +32,9 @@ const std::vector<std::string>& default_case_names();
 // The case of that name, or nullptr.
 const Case* find_case(std::string_view name);
 
-// base with the case's keys as overrides (they win over the file and the command line)
-// and "case NAME" as their source in error messages.
+// base with the case's keys as overrides (they win over the file) and "case 'NAME'" as
+// their source in error messages; a command-line key the case sets to another value is
+// an error naming both (load.h), never silently overridden.
 LoadOptions with_case(LoadOptions base, const Case& c);
 
 }  // namespace sliderlab::scenario

@@ -164,8 +164,11 @@ std::vector<Binding> make_bindings() {
   b.push_back(
       field("scenario.description", &Scenario::description, "", "one line on the experiment"));
   b.push_back({"scenario.rig", KeyKind::text, "path",
-               "rig file ([plant], [friction]), relative to the scenario file", nullptr,
-               [](const Scenario& s) { return s.rig_file.string(); }});
+               "rig file ([plant], [friction]), relative to the scenario file (on the command "
+               "line: to the current folder)",
+               nullptr,
+               // the record holds the rig's keys inline, so it names no rig to find again
+               [](const Scenario&) { return std::string(); }});
   b.push_back(field("scenario.duration", &Scenario::duration, "s", "simulated time"));
   b.push_back(field("scenario.dt", &Scenario::dt, "s", "tick of physics and controllers"));
   b.push_back(field("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
@@ -276,6 +279,8 @@ std::vector<KeyInfo> all_keys() {
 
 std::string resolved_ini(const Scenario& s) {
   std::ostringstream out;
+  if (!s.rig_file.empty())
+    out << "# rig " << s.rig_file.lexically_normal().string() << ": its [plant] and [friction] keys are inline\n";
   std::string section;
   const auto emit = [&](const std::string& key, const std::string& value) {
     const std::string head = key.substr(0, key.find('.'));

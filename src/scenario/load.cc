@@ -119,6 +119,16 @@ void load_rig(Scenario& s, po::variables_map& vm, const std::string& scenario_so
   const bool from_file = sources.of("scenario.rig") == scenario_source;
   const std::filesystem::path base = from_file ? scenario_path.parent_path() : "";
   s.rig_file = base / rig;
+  std::error_code error;
+  if (!std::filesystem::exists(s.rig_file, error)) {
+    const std::string relative_to =
+        from_file ? "the scenario file " + scenario_path.string() : "the current folder";
+    throw ScenarioError(
+        sources.of("scenario.rig"), "scenario.rig",
+        "cannot open rig file '" + rig + "' (looked for " +
+            std::filesystem::absolute(s.rig_file, error).lexically_normal().string() +
+            ", relative to " + relative_to + ")");
+  }
   Sources rig_sources;
   const auto parsed = parse_file(s.rig_file, "rig", rig_sources);
   for (const auto& option : parsed.options) {
@@ -149,13 +159,45 @@ void drop_switched_away_parameters(Scenario& s, const Sources& sources) {
   }
 }
 
+// the same value, read by the key's codec ("on" and "true" agree); text for friction keys
+bool same_value(const std::string& key, const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  for (const Binding& binding : bindings()) {
+    if (binding.key != key || !binding.assign) continue;
+    Scenario x, y;
+    try {
+      binding.assign(x, a, Sources());
+      binding.assign(y, b, Sources());
+    } catch (const ScenarioError&) {
+      return false;
+    }
+    return binding.show(x) == binding.show(y);
+  }
+  return false;
+}
+
+// an override (a compare case, a sweep point) setting a key the command line gave otherwise
+void refuse_clashes(const LoadOptions& options, const po::parsed_options& command_line) {
+  for (const auto& option : command_line.options) {
+    if (option.value.empty()) continue;
+    for (const auto& [key, value] : options.overrides)
+      if (key == option.string_key && !same_value(key, value, option.value.front()))
+        throw ScenarioError(
+            "command line", key,
+            options.overrides_source + " sets it to " + value + "; " + options.overrides_hint);
+  }
+}
+
 Scenario load_sources(std::istream* scenario_stream, const std::string& scenario_source,
                       const std::filesystem::path& scenario_path, const LoadOptions& options) {
   Sources sources;
   po::variables_map vm;
   const auto overrides = overrides_as_args(options);
   po::store(parse_source(options.overrides_source, nullptr, &overrides, sources), vm);
-  po::store(parse_source("command line", nullptr, &options.command_line, sources), vm);
+  const po::parsed_options command_line =
+      parse_source("command line", nullptr, &options.command_line, sources);
+  refuse_clashes(options, command_line);
+  po::store(command_line, vm);
   if (scenario_stream)
     po::store(parse_source(scenario_source, scenario_stream, nullptr, sources), vm);
 
@@ -176,6 +218,7 @@ Scenario load_sources(std::istream* scenario_stream, const std::string& scenario
   drop_switched_away_parameters(s, sources);
   validate(s, sources);
   s.resolved_ini = resolved_ini(s);
+  s.given = sources.all();
   return s;
 }
 

@@ -5,6 +5,10 @@
 // (--section.key=value), the scenario file, the rig file it names ([scenario] rig, a path
 // relative to the scenario file), and the defaults (spec.h). A rig's parameters for its
 // own friction model are dropped when a stronger source switches the model.
+//
+// An override never silently beats the command line: a key both give with different
+// values is an error naming both. Every key some source gave is kept with its source in
+// Scenario::given, so the keys a run leaves unused can be named (unused.h).
 #pragma once
 
 #include <filesystem>
@@ -20,6 +24,7 @@ struct LoadOptions {
   std::vector<std::string> command_line;  // "--section.key=value" or "--section.key value"
   std::vector<std::pair<std::string, std::string>> overrides;  // key, value; win over all
   std::string overrides_source = "override";
+  std::string overrides_hint = "drop one of them";  // how to resolve a clash with the command line
 };
 
 // Parses and validates; throws ScenarioError.

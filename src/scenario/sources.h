@@ -29,6 +29,8 @@ class Sources {
     return it == sources_.end() ? "default" : it->second;
   }
   bool given(const std::string& key) const { return sources_.count(key) > 0; }
+  // every key some source gave -> its highest-precedence source
+  const std::map<std::string, std::string>& all() const { return sources_; }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw ScenarioError(of(key), key, what);

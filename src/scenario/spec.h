@@ -136,6 +136,8 @@ struct Scenario {
 
   // every key with its final value, as INI text (for the run's record)
   std::string resolved_ini;
+  // every key some source gave (defaults excluded) -> that source, for unused.h
+  std::map<std::string, std::string> given;
 
   bool position_mode() const { return control_mode == ControlMode::position; }
   double controller_mass() const { return model_mass.value_or(mass); }

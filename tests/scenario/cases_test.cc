@@ -77,9 +77,18 @@ TEST(Cases, EveryKeyACaseSetsIsAScenarioKey) {
   }
 }
 
-TEST(Cases, CaseKeysWinOverTheCommandLine) {
-  const scenario::Scenario s = load_case("uncompensated", {"--observer.enabled=true"});
-  EXPECT_FALSE(s.observer_enabled);
+TEST(Cases, ACommandLineKeyACaseSetsOtherwiseIsAnErrorNamingBoth) {
+  try {
+    load_case("compensated", {"--observer.enabled=false"});
+    ADD_FAILURE() << "the case silently beat the command line";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "command line: observer.enabled: case 'compensated' sets it to true; drop the key "
+              "or pick cases with --cases");
+    EXPECT_EQ(e.key(), "observer.enabled");
+  }
+  // the same value, however spelled, is no clash
+  EXPECT_TRUE(load_case("compensated", {"--observer.enabled=on"}).observer_enabled);
   // a key the case leaves alone still comes from the command line
   const scenario::Scenario k = load_case("compensated", {"--observer.k=7"});
   EXPECT_EQ(recorded(k, "observer.k"), "7");

@@ -64,7 +64,9 @@ TEST_F(ScenarioFiles, ErrorsNameTheFileAndTheKey) {
   expect_error("[plant]\ndelay = -0.1\n", {}, f + ": plant.delay: must be >= 0");
   expect_error("[plant]\ndelay = 0.2005\n", {}, "plant.delay: 0.2005 s is not a whole number");
   expect_error("[scenario]\ndt = 0\n", {}, f + ": scenario.dt: must be > 0");
-  expect_error("[scenario]\nrig = missing.ini\n", {}, "missing.ini: cannot open rig file");
+  expect_error("[scenario]\nrig = missing.ini\n", {},
+               f + ": scenario.rig: cannot open rig file 'missing.ini' (looked for " +
+                   (dir_ / "missing.ini").string() + ", relative to the scenario file " + f + ")");
   expect_error("[friction]\nmodel = glue\n", {}, f + ": friction.model: unknown model 'glue'");
   expect_error("[friction]\nmodel = coulomb\nb1 = 3\n", {},
                f + ": friction.b1: not a parameter of model 'coulomb'");
