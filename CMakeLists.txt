@@ -68,6 +68,7 @@ if(TARGET sliderlab_render)
 endif()
 add_executable(sliderlab src/cli/main.cc)
 target_link_libraries(sliderlab PRIVATE sliderlab_warnings sliderlab_cli)
+target_compile_definitions(sliderlab PRIVATE SLIDERLAB_VERSION="${PROJECT_VERSION}")
 
 if(SLIDERLAB_TESTS)
   enable_testing()

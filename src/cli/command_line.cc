@@ -1,20 +1,33 @@
 #include "cli/command_line.h"
 
+#include <algorithm>
+
 namespace sliderlab::cli {
 namespace po = boost::program_options;
+
+namespace {
+
+// "--observer.k 10": the value belongs after an '='
+std::string stray_word_message(const std::vector<std::string>& args, const std::string& word) {
+  const auto at = std::find(args.begin(), args.end(), word);
+  const std::string before = at == args.begin() || at == args.end() ? "" : *(at - 1);
+  const bool after_key = before.rfind("--", 0) == 0 && before.find('=') == std::string::npos;
+  return "command line: unexpected argument '" + word + "'" +
+         (after_key ? " after " + before + ": write " + before + "=" + word
+                    : ": write a scenario key as --section.key=value");
+}
+
+}  // namespace
 
 CommandLine parse_command_line(const std::vector<std::string>& args,
                                const po::options_description& options, Positionals positionals) {
   const bool files_only = positionals == Positionals::files_only;
   po::options_description positional_holder;
-  if (files_only)
-    positional_holder.add_options()("file", po::value<std::vector<std::string>>());
-  else
-    positional_holder.add_options()("file", po::value<std::string>());
+  positional_holder.add_options()("file", po::value<std::vector<std::string>>());
   po::options_description all;
   all.add(options).add(positional_holder);
   po::positional_options_description positional;
-  positional.add("file", files_only ? -1 : 1);
+  positional.add("file", -1);
   po::command_line_parser parser(args);
   parser.options(all)
       .positional(positional)
@@ -24,14 +37,11 @@ CommandLine parse_command_line(const std::vector<std::string>& args,
   CommandLine line;
   po::store(parsed, line.options);
   po::notify(line.options);
-  if (files_only && line.options.count("file"))
-    line.files = line.options["file"].as<std::vector<std::string>>();
-  else if (line.options.count("file"))
-    line.files = {line.options["file"].as<std::string>()};
+  if (line.options.count("file")) line.files = line.options["file"].as<std::vector<std::string>>();
   if (!line.files.empty()) line.file = line.files.front();
-  // extra positional words go along too, so the scenario parser names them
-  if (!files_only)
-    line.scenario_keys = po::collect_unrecognized(parsed.options, po::include_positional);
+  if (files_only) return line;
+  if (line.files.size() > 1) throw UsageError(stray_word_message(args, line.files[1]));
+  line.scenario_keys = po::collect_unrecognized(parsed.options, po::exclude_positional);
   return line;
 }
 

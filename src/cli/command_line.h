@@ -32,7 +32,8 @@ struct CommandLine {
 };
 
 // Throws boost::program_options::error for a malformed value of the command's options
-// (and, with files_only, for an unknown option).
+// (and, with files_only, for an unknown option); UsageError for a second FILE, the usual
+// slip of a scenario key written "--key value" instead of "--key=value".
 CommandLine parse_command_line(const std::vector<std::string>& args,
                                const boost::program_options::options_description& options,
                                Positionals positionals = Positionals::file_and_scenario_keys);

@@ -49,7 +49,7 @@ void print_help() {
          "  render DIR...     replay run folders (or a compare folder) to PNG frames and mp4\n"
 #endif
          "  keys              every scenario key with its default, unit and meaning\n"
-         "\n`sliderlab COMMAND --help` describes a command.\n";
+         "\n`sliderlab COMMAND --help` describes a command; `sliderlab --version` the build.\n";
 }
 
 }  // namespace
@@ -59,6 +59,10 @@ int main(int argc, char** argv) {
       !std::strcmp(argv[1], "help")) {
     print_help();
     return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::cout << "sliderlab " << SLIDERLAB_VERSION << "\n";
+    return kExitOk;
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);

@@ -23,15 +23,16 @@ SLIDERLAB_NAMED_REGISTRY(ModelInfo, SLIDERLAB_FRICTION_MODELS, models)
 ParameterSpec shared_parameter(const std::string& key) {
   // defaults follow the thesis rig (4.1): b1 = 5, b1 + b2 = 6, b3 = 1, lambda = 1
   static const std::map<std::string, ParameterSpec> specs = {
-      {"a_c", {"a_c", 5.0, "N", "Coulomb (kinetic) friction level", 0.0}},
+      {"a_c", {"a_c", 5.0, "N", "Coulomb (kinetic) friction level", 0.0, {"F_c"}}},
       {"F_s", {"F_s", 6.0, "N", "static friction level, the break-away force at rest", 0.0}},
-      {"F_v", {"F_v", 1.0, "N s/m", "viscous friction coefficient", 0.0}},
+      // sigma2 in LuGre (Canudas de Wit et al. 1995): F = sigma0 z + sigma1 dz/dt + sigma2 v
+      {"F_v", {"F_v", 1.0, "N s/m", "viscous friction coefficient", 0.0, {"sigma2"}}},
       {"v_s", {"v_s", 1.0, "m/s", "Stribeck velocity", 0.0}},
       {"delta", {"delta", 1.0, "1", "Stribeck shape exponent, exp(-|v/v_s|^delta)", 0.0}},
       {"sigma0", {"sigma0", 1e5, "N/m", "contact stiffness at rest (pre-sliding dF/dx)", 0.0}},
       // about 0.7 of critical damping for a 5 kg body on sigma0 = 1e5 N/m
       {"sigma1", {"sigma1", 1e3, "N s/m", "bristle damping", 0.0}},
-      {"i", {"i", 1.0, "1", "Dahl exponent of (2.6); 1 gives (2.7)", 0.0}},
+      {"i", {"i", 1.0, "1", "Dahl exponent of (2.6); 1 gives (2.7)", 0.0, {"alpha"}}},
   };
   return specs.at(key);
 }

@@ -23,6 +23,8 @@ struct ParameterSpec {
   std::string unit;
   std::string meaning;
   double minimum = -std::numeric_limits<double>::infinity();  // allowed range of a constant
+  // the literature's other names for it (friction.sigma2 is LuGre's sigma_2, i.e. F_v)
+  std::vector<std::string> aliases = {};
 };
 
 // Parameter values of one model; missing keys take the spec's default.
@@ -46,6 +48,7 @@ struct ModelInfo {
 
 // The spec of a key several models share, defined once so it means the same (and has the
 // same unit and default) in every model: a_c, F_s, F_v, v_s, delta, sigma0, sigma1, i.
+// Each carries the names the literature gives it (LuGre's F_c, sigma2; Dahl's alpha).
 // Throws std::out_of_range for any other key.
 ParameterSpec shared_parameter(const std::string& key);
 

@@ -263,6 +263,23 @@ const std::map<std::string, friction::ParameterSpec>& friction_keys() {
   return keys;
 }
 
+const std::map<std::string, std::string>& friction_aliases() {
+  static const std::map<std::string, std::string> aliases = [] {
+    std::map<std::string, std::string> a;
+    for (const auto& [key, spec] : friction_keys())
+      for (const std::string& alias : spec.aliases) a.emplace("friction." + alias, key);
+    return a;
+  }();
+  return aliases;
+}
+
+// ", also friction.sigma2" for a key the literature names otherwise
+std::string also_named(const friction::ParameterSpec& spec) {
+  std::string names;
+  for (const std::string& alias : spec.aliases) names += ", also friction." + alias;
+  return names;
+}
+
 std::vector<KeyInfo> all_keys() {
   std::vector<KeyInfo> keys;
   const Scenario defaults;
@@ -270,9 +287,9 @@ std::vector<KeyInfo> all_keys() {
     keys.push_back({b.key, b.show(defaults), b.unit, b.meaning});
     if (b.key != "friction.given_as") continue;
     for (const auto& [key, spec] : friction_keys())
-      keys.push_back(
-          {key, util::shortest_decimal(spec.default_value), spec.unit,
-           spec.meaning + " (" + models_using(key) + "); a number or an expression in t"});
+      keys.push_back({key, util::shortest_decimal(spec.default_value), spec.unit,
+                      spec.meaning + " (" + models_using(key) + also_named(spec) +
+                          "); a number or an expression in t"});
   }
   return keys;
 }
@@ -280,7 +297,8 @@ std::vector<KeyInfo> all_keys() {
 std::string resolved_ini(const Scenario& s) {
   std::ostringstream out;
   if (!s.rig_file.empty())
-    out << "# rig " << s.rig_file.lexically_normal().string() << ": its [plant] and [friction] keys are inline\n";
+    out << "# rig " << s.rig_file.lexically_normal().string()
+        << ": its [plant] and [friction] keys are inline\n";
   std::string section;
   const auto emit = [&](const std::string& key, const std::string& value) {
     const std::string head = key.substr(0, key.find('.'));

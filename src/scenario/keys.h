@@ -40,6 +40,9 @@ const std::vector<Binding>& bindings();
 // friction.<parameter> keys: the union over models (a key means the same in every model)
 const std::map<std::string, friction::ParameterSpec>& friction_keys();
 
+// another name of a friction key ("friction.sigma2") -> the key ("friction.F_v")
+const std::map<std::string, std::string>& friction_aliases();
+
 // every key with its final value, as INI text that loads back to the same scenario
 std::string resolved_ini(const Scenario& scenario);
 

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cctype>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 
 #include "scenario/keys.h"
@@ -22,6 +23,8 @@ const po::options_description& description() {
     for (const Binding& b : bindings()) all.add_options()(b.key.c_str(), po::value<std::string>());
     for (const auto& [key, spec] : friction_keys())
       all.add_options()(key.c_str(), po::value<std::string>());
+    for (const auto& [alias, key] : friction_aliases())
+      all.add_options()(alias.c_str(), po::value<std::string>());
     return all;
   }();
   return d;
@@ -42,6 +45,52 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// the lowercase words of a text, split at anything not a letter or digit
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out(1);
+  for (const char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      out.back() += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.back().empty())
+      out.emplace_back();
+  }
+  if (out.back().empty()) out.pop_back();
+  return out;
+}
+
+// a key's meaning without the lists `keys` adds (choices, the models using it): the
+// friction registry's own words, or the text before a list of choices
+std::string gist(const KeyInfo& info) {
+  const auto spec = friction_keys().find(info.key);
+  if (spec != friction_keys().end()) return spec->second.meaning;
+  return info.meaning.substr(0, std::min(info.meaning.find(':'), info.meaning.size()));
+}
+
+// keys of the same section whose meaning holds a word of the unknown name ("observer.gain":
+// observer.k, "observer gain k"), most words first
+std::vector<KeyInfo> keys_meaning(const std::string& key) {
+  const std::string section = key.substr(0, key.find('.'));
+  std::vector<std::string> sought;
+  for (const std::string& w : words(key.substr(key.find('.') + 1)))
+    if (w.size() >= 3) sought.push_back(w);
+  std::vector<std::pair<size_t, KeyInfo>> scored;
+  for (const KeyInfo& info : all_keys()) {
+    if (info.key.substr(0, info.key.find('.')) != section) continue;
+    const std::vector<std::string> meaning = words(gist(info));
+    const auto hits = static_cast<size_t>(std::count_if(sought.begin(), sought.end(), [&](auto& w) {
+      return std::find(meaning.begin(), meaning.end(), w) != meaning.end();
+    }));
+    if (hits > 0) scored.emplace_back(hits, info);
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<KeyInfo> found;
+  for (const auto& [hits, info] : scored) found.push_back(info);
+  return found;
+}
+
+// A near spelling (at most two edits) wins; else keys whose meaning names the word; else a
+// spelling three edits away.
 std::string unknown_key_message(std::string key) {
   while (!key.empty() && key.front() == '-') key.erase(key.begin());
   key = key.substr(0, key.find('='));
@@ -51,7 +100,16 @@ std::string unknown_key_message(std::string key) {
     const size_t distance = edit_distance(key, info.key);
     if (distance < best_distance) best_distance = distance, best = info.key;
   }
-  return "unknown key '" + key + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)");
+  const std::string unknown = "unknown key '" + key + "'";
+  const std::vector<KeyInfo> by_meaning =
+      best_distance <= 2 ? std::vector<KeyInfo>{} : keys_meaning(key);
+  if (by_meaning.empty()) return unknown + (best.empty() ? "" : " (did you mean '" + best + "'?)");
+  constexpr size_t kMaxSuggestions = 3;
+  std::string suggestions;
+  for (size_t i = 0; i < std::min(by_meaning.size(), kMaxSuggestions); ++i)
+    suggestions += std::string(i == 0 ? "" : " or ") + "'" + by_meaning[i].key + "' (" +
+                   gist(by_meaning[i]) + ")";
+  return unknown + " (did you mean " + suggestions + "?)";
 }
 
 // an error quoting a binary file stays one readable line
@@ -72,14 +130,25 @@ po::parsed_options parse_source(const std::string& source, std::istream* file,
                                            .style(po::command_line_style::default_style &
                                                   ~po::command_line_style::allow_guessing)
                                            .run();
-    std::set<std::string> seen;
-    for (const auto& option : parsed.options) {
+    std::map<std::string, std::string> seen;  // key -> the name it was given by
+    for (auto& option : parsed.options) {
       if (!option.position_key && option.string_key.empty()) continue;
       if (option.position_key >= 0)
         throw ScenarioError(source + ": unexpected argument '" +
-                            (option.value.empty() ? "" : option.value.front()) + "'");
-      if (!seen.insert(option.string_key).second)
-        throw ScenarioError(source, option.string_key, "given more than once");
+                            (option.value.empty() ? "" : option.value.front()) +
+                            "': write a key as --section.key=value");
+      // a literature name is its key from here on
+      const std::string as_given = option.string_key;
+      if (const auto alias = friction_aliases().find(as_given); alias != friction_aliases().end())
+        option.string_key = alias->second;
+      const auto [first, fresh] = seen.emplace(option.string_key, as_given);
+      if (!fresh) {
+        const std::string& other = first->second != option.string_key ? first->second : as_given;
+        throw ScenarioError(source, option.string_key,
+                            other == option.string_key
+                                ? "given more than once"
+                                : "given more than once (" + other + " is another name for it)");
+      }
       sources.note(option.string_key, source);
     }
     return parsed;

@@ -101,5 +101,32 @@ TEST_F(Settings, TheSummaryNamesTheFrictionThatRanNotTheKeySetForIt) {
       << r.err;
 }
 
+TEST_F(Settings, AStrayWordNamesItselfAndHowToWriteTheKey) {
+  const Result r =
+      sliderlab("run " + kScenario + " --observer.k 10 --out '" + (dir_ / "o").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "sliderlab run: command line: unexpected argument '10' after --observer.k: write "
+            "--observer.k=10\n");
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  const Result word = sliderlab("compare " + kScenario + " extra");
+  EXPECT_EQ(word.exit_code, 2);
+  EXPECT_EQ(word.err,
+            "sliderlab compare: command line: unexpected argument 'extra': write a scenario key as "
+            "--section.key=value\n");
+}
+
+TEST_F(Settings, VersionIsTheProjectVersionOfTheBuild) {
+  // the version CMakeLists.txt declares, read here on its own
+  const std::string cmake = slurp(fs::path(SLIDERLAB_SOURCE_DIR) / "CMakeLists.txt");
+  const size_t at = cmake.find("project(sliderlab VERSION ");
+  ASSERT_NE(at, std::string::npos);
+  const size_t from = at + std::string("project(sliderlab VERSION ").size();
+  const std::string version = cmake.substr(from, cmake.find(' ', from) - from);
+  const Result r = sliderlab("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "sliderlab " + version + "\n");
+}
+
 }  // namespace
 }  // namespace sliderlab
