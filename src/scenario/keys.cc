@@ -120,7 +120,8 @@ void add_signal(std::vector<Binding>& b, const std::string& section,
   using S = sim::SignalSpec;
   b.push_back(field(section + ".shape", signal, &S::shape, "",
                     what + ": " + util::enum_choices<sim::SignalShape>()));
-  b.push_back(field(section + ".amplitude", signal, &S::amplitude, unit, "amplitude"));
+  b.push_back(field(section + ".amplitude", signal, &S::amplitude, unit,
+                    "step height; amplitude of triangle, sine and square (ramp ignores it)"));
   b.push_back(
       field(section + ".offset", signal, &S::offset, unit, "value before start, added after"));
   b.push_back(field(section + ".start", signal, &S::start, "s", "start time"));
@@ -181,7 +182,8 @@ std::vector<Binding> make_bindings() {
       [](const std::string& name) { return friction::find_model(name) != nullptr; },
       friction::model_names(), "model"));
   b.push_back(field("friction.zero_speed", &Scenario::zero_speed, "",
-                    "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
+                    "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick (dynamic "
+                    "models have their own pre-sliding regime and ignore it)"));
   b.push_back(field("friction.given_as", &Scenario::friction_given_as, "",
                     "force (parameters in N) | coefficient (force-like parameters per newton "
                     "of normal load M g: F = mu N)"));
@@ -191,7 +193,7 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("controller.mode", &Scenario::control_mode, "",
                     "position (both loops) | velocity (velocity loop only)"));
   b.push_back(field("controller.model_mass", &Scenario::model_mass, "kg",
-                    "the controller's model of M (default: plant.mass)"));
+                    "the controllers' and the observer's model of M (default: plant.mass)"));
   b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
                     "the controller's model of Td (default: plant.delay)"));
   add_loop(b, "velocity_loop", &Scenario::velocity_loop, "velocity loop", false);
@@ -217,7 +219,8 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
                     "a_hat at t = 0"));
   add_signal(b, "position_reference", &Scenario::position_reference, "m", "position demand r_p");
-  add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s", "velocity demand r_v");
+  add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s",
+             "velocity demand r_v (in position control added to the position loop's output)");
   add_signal(b, "disturbance", &Scenario::disturbance, "N", "disturbance force d");
   using D = sim::DriveSpec;
   b.push_back(field("drive.signal", &Scenario::drive, &D::signal, "",

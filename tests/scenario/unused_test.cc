@@ -110,6 +110,18 @@ TEST(UnusedKeys, ACompareWarnsOnlyOfKeysNoCaseReads) {
   EXPECT_EQ(list.front().source, "s.ini");
 }
 
+TEST(UnusedKeys, TheKeyReferenceNamesTheShapesThatReadASignalsAmplitude) {
+  std::string meaning;
+  for (const auto& info : scenario::all_keys())
+    if (info.key == "disturbance.amplitude") meaning = info.meaning;
+  for (const std::string shape : {"step", "ramp", "triangle", "sine", "square"}) {
+    const auto s = load_scenario("[disturbance]\nshape = " + shape + "\namplitude = 2\n");
+    const bool read = unused(s).empty();
+    EXPECT_EQ(meaning.find(read ? shape : "(" + shape + " ignores it)") != std::string::npos, true)
+        << shape << (read ? " reads" : " ignores") << " the amplitude; keys says: " << meaning;
+  }
+}
+
 TEST(DescribeRun, TheSummaryNamesWhatRan) {
   EXPECT_EQ(scenario::describe_run(load_scenario(kPositionStep)),
             "Smith-predictor position control, thesis friction (naive at v = 0), observer on "
