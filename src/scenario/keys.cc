@@ -120,7 +120,8 @@ void add_signal(std::vector<Binding>& b, const std::string& section,
   using S = sim::SignalSpec;
   b.push_back(field(section + ".shape", signal, &S::shape, "",
                     what + ": " + util::enum_choices<sim::SignalShape>()));
-  b.push_back(field(section + ".amplitude", signal, &S::amplitude, unit, "amplitude"));
+  b.push_back(field(section + ".amplitude", signal, &S::amplitude, unit,
+                    "step height; amplitude of triangle, sine and square (ramp ignores it)"));
   b.push_back(
       field(section + ".offset", signal, &S::offset, unit, "value before start, added after"));
   b.push_back(field(section + ".start", signal, &S::start, "s", "start time"));
@@ -164,8 +165,11 @@ std::vector<Binding> make_bindings() {
   b.push_back(
       field("scenario.description", &Scenario::description, "", "one line on the experiment"));
   b.push_back({"scenario.rig", KeyKind::text, "path",
-               "rig file ([plant], [friction]), relative to the scenario file", nullptr,
-               [](const Scenario& s) { return s.rig_file.string(); }});
+               "rig file ([plant], [friction]), relative to the scenario file (on the command "
+               "line: to the current folder)",
+               nullptr,
+               // the record holds the rig's keys inline, so it names no rig to find again
+               [](const Scenario&) { return std::string(); }});
   b.push_back(field("scenario.duration", &Scenario::duration, "s", "simulated time"));
   b.push_back(field("scenario.dt", &Scenario::dt, "s", "tick of physics and controllers"));
   b.push_back(field("plant.mass", &Scenario::mass, "kg", "mass M of the slider"));
@@ -178,7 +182,8 @@ std::vector<Binding> make_bindings() {
       [](const std::string& name) { return friction::find_model(name) != nullptr; },
       friction::model_names(), "model"));
   b.push_back(field("friction.zero_speed", &Scenario::zero_speed, "",
-                    "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick"));
+                    "static models at v = 0: naive (sgn(0) = 0, as the thesis) | stick (dynamic "
+                    "models have their own pre-sliding regime and ignore it)"));
   b.push_back(field("friction.given_as", &Scenario::friction_given_as, "",
                     "force (parameters in N) | coefficient (force-like parameters per newton "
                     "of normal load M g: F = mu N)"));
@@ -188,7 +193,7 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("controller.mode", &Scenario::control_mode, "",
                     "position (both loops) | velocity (velocity loop only)"));
   b.push_back(field("controller.model_mass", &Scenario::model_mass, "kg",
-                    "the controller's model of M (default: plant.mass)"));
+                    "the controllers' and the observer's model of M (default: plant.mass)"));
   b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
                     "the controller's model of Td (default: plant.delay)"));
   add_loop(b, "velocity_loop", &Scenario::velocity_loop, "velocity loop", false);
@@ -214,7 +219,8 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
                     "a_hat at t = 0"));
   add_signal(b, "position_reference", &Scenario::position_reference, "m", "position demand r_p");
-  add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s", "velocity demand r_v");
+  add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s",
+             "velocity demand r_v (in position control added to the position loop's output)");
   add_signal(b, "disturbance", &Scenario::disturbance, "N", "disturbance force d");
   using D = sim::DriveSpec;
   b.push_back(field("drive.signal", &Scenario::drive, &D::signal, "",
@@ -260,6 +266,23 @@ const std::map<std::string, friction::ParameterSpec>& friction_keys() {
   return keys;
 }
 
+const std::map<std::string, std::string>& friction_aliases() {
+  static const std::map<std::string, std::string> aliases = [] {
+    std::map<std::string, std::string> a;
+    for (const auto& [key, spec] : friction_keys())
+      for (const std::string& alias : spec.aliases) a.emplace("friction." + alias, key);
+    return a;
+  }();
+  return aliases;
+}
+
+// ", also friction.sigma2" for a key the literature names otherwise
+std::string also_named(const friction::ParameterSpec& spec) {
+  std::string names;
+  for (const std::string& alias : spec.aliases) names += ", also friction." + alias;
+  return names;
+}
+
 std::vector<KeyInfo> all_keys() {
   std::vector<KeyInfo> keys;
   const Scenario defaults;
@@ -267,15 +290,18 @@ std::vector<KeyInfo> all_keys() {
     keys.push_back({b.key, b.show(defaults), b.unit, b.meaning});
     if (b.key != "friction.given_as") continue;
     for (const auto& [key, spec] : friction_keys())
-      keys.push_back(
-          {key, util::shortest_decimal(spec.default_value), spec.unit,
-           spec.meaning + " (" + models_using(key) + "); a number or an expression in t"});
+      keys.push_back({key, util::shortest_decimal(spec.default_value), spec.unit,
+                      spec.meaning + " (" + models_using(key) + also_named(spec) +
+                          "); a number or an expression in t"});
   }
   return keys;
 }
 
 std::string resolved_ini(const Scenario& s) {
   std::ostringstream out;
+  if (!s.rig_file.empty())
+    out << "# rig " << s.rig_file.lexically_normal().string()
+        << ": its [plant] and [friction] keys are inline\n";
   std::string section;
   const auto emit = [&](const std::string& key, const std::string& value) {
     const std::string head = key.substr(0, key.find('.'));
