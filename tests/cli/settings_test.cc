@@ -29,8 +29,7 @@ TEST_F(Settings, TheRunRecordRerunsFromAnotherFolderToTheSameBytes) {
   const fs::path elsewhere = dir_ / "elsewhere" / "deeper";
   fs::create_directories(elsewhere);
   fs::copy_file(first / "scenario.ini", elsewhere / "record.ini");
-  const std::string command = "cd '" + elsewhere.string() +
-                              "' && '" SLIDERLAB_BINARY
+  const std::string command = "cd '" + elsewhere.string() + "' && '" + SLIDERLAB_BINARY +
                               "' run record.ini -q --no-plot --out again 2>'" +
                               (dir_ / "err").string() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir_ / "err");
