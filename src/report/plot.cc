@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -32,10 +33,16 @@ void gnuplot_png(const std::filesystem::path& png, int width, int height,
   g << "set terminal pngcairo noenhanced size " << width << "," << height
     << " font 'DejaVu Sans,10'\nset output " << gnuplot_quote(staged.temporary().string()) << "\n"
     << commands;
-  const std::string script = g.str();
-  util::ChildProcess gnuplot({"gnuplot"}, {.stdout_path = "/dev/null", .stderr_path = "/dev/null"});
-  // a gnuplot that stops reading early fails with its own exit status, reported below
-  (void)gnuplot.write(script.data(), script.size());
+  // gnuplot reads a script from a pipe one byte per system call (0.55 s for the 290 kB of
+  // a 4.1 figure) but a file buffered (0.05 s): hand it a file, removed afterwards
+  util::StagedPath script(png.string() + ".gp");
+  {
+    std::ofstream out(script.temporary());
+    out << g.str();
+    if (!out.flush()) throw std::runtime_error(png.string() + ": cannot write the gnuplot script");
+  }
+  util::ChildProcess gnuplot({"gnuplot", script.temporary().string()},
+                             {.stdout_path = "/dev/null", .stderr_path = "/dev/null"});
   const int status = gnuplot.wait();
   if (status != 0)
     throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
