@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "control/design_spec.h"
 #include "util/field_error.h"
 
 namespace sliderlab::control {
@@ -26,15 +27,7 @@ constexpr double kExact = 1e-12;
 // double roots split by ~sqrt(eps) in a root finder
 constexpr double kDoubleRoot = 1e-6;
 
-LoopDesignSpec spec(double K, double delay, const std::string& objective,
-                    std::vector<double> alphas = {}, std::optional<double> wd = {}) {
-  LoopDesignSpec s;
-  s.K = K;
-  s.delay = delay;
-  s.objective = DesignObjective::parse(objective, wd);
-  s.q_denominator = std::move(alphas);
-  return s;
-}
+using testing::spec;
 
 // A coefficient printed as `text` stands for every value that rounds to it: half a unit of
 // its last printed digit. The slack covers exact ties, which the thesis rounds up

@@ -10,20 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "control/design_spec.h"
 #include "util/field_error.h"
 
 namespace sliderlab::control {
 namespace {
 
-LoopDesignSpec spec(double K, double delay, const std::string& objective,
-                    std::vector<double> alphas = {}, std::optional<double> wd = {}) {
-  LoopDesignSpec s;
-  s.K = K;
-  s.delay = delay;
-  s.objective = DesignObjective::parse(objective, wd);
-  s.q_denominator = std::move(alphas);
-  return s;
-}
+using testing::spec;
 
 constexpr double kMass = 5.0;  // kg, the thesis rig
 

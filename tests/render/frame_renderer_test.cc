@@ -18,6 +18,7 @@ namespace sliderlab::render {
 namespace {
 
 using testing::ramp_trace;
+using testing::small_frames;
 using testing::three_lanes;
 
 constexpr double kPixelTolerance = 2.0;  // px, between a drawn edge and the projection
@@ -74,38 +75,13 @@ int differing_pixels(const Image& image, const PixelRect& a, const PixelRect& b)
   return count;
 }
 
-RenderOptions small_frames() {
-  RenderOptions options;
-  options.width = 640;
-  options.height = 360;
-  options.fps = 10;
-  options.png = false;
-  options.video = false;
-  return options;
-}
-
-class FrameRendererTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    lanes_ = new std::vector<Lane>(three_lanes());
-    renderer_ = new FrameRenderer(*lanes_, small_frames());
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete lanes_;
-  }
-  static std::vector<Lane>* lanes_;
-  static FrameRenderer* renderer_;
-};
-
-std::vector<Lane>* FrameRendererTest::lanes_ = nullptr;
-FrameRenderer* FrameRendererTest::renderer_ = nullptr;
+using FrameRendererTest = testing::ThreeLaneSuite<FrameRenderer>;
 
 TEST_F(FrameRendererTest, SliderStandsWhereTheProjectionPutsItsPosition) {
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image image;
   for (const double t : {0.3, 1.0, 1.7}) {
-    renderer_->render(t, image);
+    shared_->render(t, image);
     for (int lane = 0; lane < 3; ++lane) {
       const report::TraceRow now = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t);
       ASSERT_GT(std::abs(now.p - now.r_p), 2 * layout.props().slider_width)
@@ -131,11 +107,11 @@ TEST_F(FrameRendererTest, SliderStandsWhereTheProjectionPutsItsPosition) {
 
 TEST_F(FrameRendererTest, SliderMovesByTheProjectedDistance) {
   // lane 0 ramps at 0.4 m/s: its slider moves right by the projection of that distance
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image early;
   Image late;
-  renderer_->render(0.5, early);
-  renderer_->render(1.5, late);
+  shared_->render(0.5, early);
+  shared_->render(1.5, late);
   const auto column_of = [&](const Image& image, double p) {
     const ImagePoint centre = layout.project(0, layout.slider_front_center(p));
     return run_around(image, static_cast<int>(centre.x), static_cast<int>(centre.y),
@@ -148,10 +124,10 @@ TEST_F(FrameRendererTest, SliderMovesByTheProjectedDistance) {
 }
 
 TEST_F(FrameRendererTest, ReferencePointerStandsAtTheReference) {
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image image;
   for (const double t : {0.3, 1.0, 1.7}) {
-    renderer_->render(t, image);
+    shared_->render(t, image);
     for (int lane = 0; lane < 3; ++lane) {
       const double r_p = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t).r_p;
       const ImagePoint centre = layout.project(lane, layout.pointer_center(r_p));
@@ -171,10 +147,10 @@ TEST_F(FrameRendererTest, ReferencePointerStandsAtTheReference) {
 TEST_F(FrameRendererTest, ArrowsAreDrawnWhereTheSceneBuildsThem) {
   // the renderer draws the scene data it is given: the middle of each command arrow's
   // shaft front face is green (the largest force of the render, so its longest arrow)
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image image;
-  renderer_->render(1.0, image);
-  const FrameScene scene = renderer_->scene_builder().build(1.0);
+  shared_->render(1.0, image);
+  const FrameScene scene = shared_->scene_builder().build(1.0);
   for (int lane = 0; lane < 3; ++lane) {
     const Arrow& arrow = scene.lanes[static_cast<size_t>(lane)].command;
     ASSERT_GT(arrow.length, 5 * arrow.thickness);
@@ -188,9 +164,9 @@ TEST_F(FrameRendererTest, ArrowsAreDrawnWhereTheSceneBuildsThem) {
 }
 
 TEST_F(FrameRendererTest, HudCarriesText) {
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image image;
-  renderer_->render(1.0, image);
+  shared_->render(1.0, image);
   for (int lane = 0; lane < 3; ++lane) {
     const PixelRect hud = layout.hud_rect(lane);
     const Rgb panel = at(image, hud.x + 1, hud.y + 1);
@@ -204,7 +180,7 @@ TEST_F(FrameRendererTest, HudCarriesText) {
   }
   // the time line changes with time
   Image later;
-  renderer_->render(1.5, later);
+  shared_->render(1.5, later);
   const PixelRect hud = layout.hud_rect(0);
   int changed = 0;
   for (int y = 0; y < hud.height; ++y)
@@ -214,9 +190,9 @@ TEST_F(FrameRendererTest, HudCarriesText) {
 }
 
 TEST_F(FrameRendererTest, LanesDifferWhereTracesDiffer) {
-  const SceneLayout& layout = renderer_->layout();
+  const SceneLayout& layout = shared_->layout();
   Image image;
-  renderer_->render(1.0, image);
+  shared_->render(1.0, image);
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b) {
       EXPECT_GT(differing_pixels(image, layout.scene_rect(a), layout.scene_rect(b)), 200)

@@ -19,37 +19,13 @@ namespace sliderlab::render {
 namespace {
 
 using testing::ramp_trace;
+using testing::small_frames;
 using testing::three_lanes;
 
 constexpr double kRounding = 1e-12;  // relative, for a product or sum of a few doubles
 constexpr double kPixelRounding = 1e-9;
 
-RenderOptions small_frames() {
-  RenderOptions options;
-  options.width = 640;
-  options.height = 360;
-  options.fps = 10;
-  options.png = false;
-  options.video = false;
-  return options;
-}
-
-class FrameSceneTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    lanes_ = new std::vector<Lane>(three_lanes());
-    builder_ = new SceneBuilder(*lanes_, small_frames());
-  }
-  static void TearDownTestSuite() {
-    delete builder_;
-    delete lanes_;
-  }
-  static std::vector<Lane>* lanes_;
-  static SceneBuilder* builder_;
-};
-
-std::vector<Lane>* FrameSceneTest::lanes_ = nullptr;
-SceneBuilder* FrameSceneTest::builder_ = nullptr;
+using FrameSceneTest = testing::ThreeLaneSuite<SceneBuilder>;
 
 bool has_text(const Batch2D& batch, const std::string& text) {
   return std::any_of(batch.texts.begin(), batch.texts.end(),
@@ -63,7 +39,7 @@ std::string printed(const char* pattern, double value) {
 }
 
 TEST_F(FrameSceneTest, LanesComeInTheOrderGivenWithTheirSample) {
-  const FrameScene scene = builder_->build(1.23);
+  const FrameScene scene = shared_->build(1.23);
   EXPECT_EQ(scene.t, 1.23);
   ASSERT_EQ(scene.lanes.size(), lanes_->size());
   for (size_t i = 0; i < lanes_->size(); ++i) {
@@ -80,10 +56,10 @@ TEST_F(FrameSceneTest, LanesComeInTheOrderGivenWithTheirSample) {
 }
 
 TEST_F(FrameSceneTest, SliderIsCentredOnPWhereTheLayoutMapsIt) {
-  const SceneLayout& layout = builder_->layout();
+  const SceneLayout& layout = shared_->layout();
   const Props& props = layout.props();
   for (const double t : {0.3, 1.0, 1.7}) {
-    const FrameScene scene = builder_->build(t);
+    const FrameScene scene = shared_->build(t);
     for (int lane = 0; lane < 3; ++lane) {
       const LaneScene& lane_scene = scene.lanes[static_cast<size_t>(lane)];
       // ramp_trace: p = p0 + speed * t
@@ -107,9 +83,9 @@ TEST_F(FrameSceneTest, SliderIsCentredOnPWhereTheLayoutMapsIt) {
 TEST_F(FrameSceneTest, ArrowLengthsAreForceTimesOneSharedScale) {
   // three_lanes: the command is 10 N after 0.2 s, the largest force of the render, so it
   // gets the longest arrow; F and F_hat are constant per lane
-  const double longest = builder_->layout().props().arrow_max_length;
-  EXPECT_NEAR(builder_->metres_per_newton(), longest / 10, kRounding * longest);
-  const FrameScene scene = builder_->build(1.0);
+  const double longest = shared_->layout().props().arrow_max_length;
+  EXPECT_NEAR(shared_->metres_per_newton(), longest / 10, kRounding * longest);
+  const FrameScene scene = shared_->build(1.0);
   for (size_t i = 0; i < scene.lanes.size(); ++i) {
     const LaneScene& lane = scene.lanes[i];
     const report::TraceRow& row = (*lanes_)[i].trace.rows.front();
@@ -121,7 +97,7 @@ TEST_F(FrameSceneTest, ArrowLengthsAreForceTimesOneSharedScale) {
       EXPECT_EQ(arrow->x0, lane.now.p) << "arrows start at the slider";
   }
   // the command as it reaches the body: u_delayed is still 0 before 0.2 s
-  EXPECT_EQ(builder_->build(0.1).lanes[0].command.length, 0);
+  EXPECT_EQ(shared_->build(0.1).lanes[0].command.length, 0);
 }
 
 TEST(FrameScene, CommandIsUWhenTheTraceHasNoDelayedCommand) {
@@ -134,7 +110,7 @@ TEST(FrameScene, CommandIsUWhenTheTraceHasNoDelayedCommand) {
 }
 
 TEST_F(FrameSceneTest, HudAndTitleCarryTheSample) {
-  const FrameScene scene = builder_->build(1.0);
+  const FrameScene scene = shared_->build(1.0);
   for (const LaneScene& lane : scene.lanes) {
     EXPECT_TRUE(has_text(scene.over, lane.label));
     EXPECT_TRUE(has_text(scene.over, "p  " + printed("%+9.4f m", lane.now.p))) << lane.label;
@@ -143,7 +119,7 @@ TEST_F(FrameSceneTest, HudAndTitleCarryTheSample) {
   }
   EXPECT_TRUE(has_text(scene.over, "t  " + printed("%9.3f s", 1.0)));
   // each lane's title sits in its own 3D view's top-left corner
-  const SceneLayout& layout = builder_->layout();
+  const SceneLayout& layout = shared_->layout();
   for (int lane = 0; lane < 3; ++lane) {
     const PixelRect view = layout.scene_rect(lane);
     const auto title =
@@ -187,20 +163,20 @@ TEST(FrameScene, HudShowsAChatteringForceAsItWas) {
 }
 
 TEST_F(FrameSceneTest, ChartCursorsSweepThePlotFromStartToEnd) {
-  const Timeline& timeline = builder_->timeline();
+  const Timeline& timeline = shared_->timeline();
   for (size_t lane = 0; lane < 3; ++lane) {
-    const LaneCharts& charts = builder_->charts()[lane];
+    const LaneCharts& charts = shared_->charts()[lane];
     const int width = charts.position.plot.width;
-    EXPECT_EQ(builder_->build(timeline.start).lanes[lane].chart_columns[0], 1);
-    EXPECT_EQ(builder_->build(timeline.end).lanes[lane].chart_columns[0], width);
+    EXPECT_EQ(shared_->build(timeline.start).lanes[lane].chart_columns[0], 1);
+    EXPECT_EQ(shared_->build(timeline.end).lanes[lane].chart_columns[0], width);
     const int middle =
-        builder_->build(0.5 * (timeline.start + timeline.end)).lanes[lane].chart_columns[1];
+        shared_->build(0.5 * (timeline.start + timeline.end)).lanes[lane].chart_columns[1];
     EXPECT_NEAR(middle, 0.5 * charts.friction.plot.width, 1.0);
   }
 }
 
 TEST_F(FrameSceneTest, ChartsShareOneRangeOverLanes) {
-  const std::vector<LaneCharts>& charts = builder_->charts();
+  const std::vector<LaneCharts>& charts = shared_->charts();
   for (const LaneCharts& lane : charts) {
     EXPECT_EQ(lane.position.range.lo, charts[0].position.range.lo);
     EXPECT_EQ(lane.friction.range.hi, charts[0].friction.range.hi);
@@ -215,9 +191,9 @@ TEST_F(FrameSceneTest, ChartsShareOneRangeOverLanes) {
 
 TEST_F(FrameSceneTest, BuildingAgainReusesNothingStale) {
   FrameScene scene;
-  builder_->build(1.7, scene);
-  builder_->build(0.3, scene);
-  const FrameScene fresh = builder_->build(0.3);
+  shared_->build(1.7, scene);
+  shared_->build(0.3, scene);
+  const FrameScene fresh = shared_->build(0.3);
   EXPECT_EQ(scene.over.texts.size(), fresh.over.texts.size());
   EXPECT_EQ(scene.under.vertices.size(), fresh.under.vertices.size());
   for (size_t i = 0; i < fresh.lanes.size(); ++i) {

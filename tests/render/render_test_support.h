@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "render/render.h"
 #include "report/trace.h"
@@ -65,6 +66,34 @@ class ScratchDir {
 
  private:
   fs::path path_;
+};
+
+// 640x360 at 10 fps, nothing written: small frames for tests that look at pixels or scenes
+inline RenderOptions small_frames() {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  options.fps = 10;
+  options.png = false;
+  options.video = false;
+  return options;
+}
+
+// One T (a renderer or a scene builder) over three_lanes() at small_frames(), built once
+// and shared by every test of a suite (building one costs more than the tests).
+template <typename T>
+class ThreeLaneSuite : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    lanes_ = new std::vector<Lane>(three_lanes());
+    shared_ = new T(*lanes_, small_frames());
+  }
+  static void TearDownTestSuite() {
+    delete shared_;
+    delete lanes_;
+  }
+  static inline std::vector<Lane>* lanes_ = nullptr;
+  static inline T* shared_ = nullptr;
 };
 
 }  // namespace sliderlab::render::testing
