@@ -1,11 +1,14 @@
 #include "cli/guarded.h"
 
 #include <boost/program_options/errors.hpp>
+#include <csignal>
 #include <iostream>
 #include <new>
 
 #include "cli/command_line.h"
 #include "scenario/scenario.h"
+#include "util/child_process.h"
+#include "util/interrupt.h"
 
 namespace sliderlab::cli {
 
@@ -20,14 +23,13 @@ std::string one_line(std::string_view command, std::string_view message) {
   return line.empty() ? "failed without a message" : line;
 }
 
-int run_guarded(std::string_view command, const CommandMain& command_main,
-                const std::vector<std::string>& args) {
-  const auto fail = [&](int code, std::string_view message) {
-    std::cerr << "sliderlab " << command << ": " << one_line(command, message) << "\n";
-    return code;
-  };
+namespace {
+
+// the exit code and line for the exception being handled
+template <typename Fail>
+int classify_current(const Fail& fail) {
   try {
-    return command_main(args);
+    throw;
   } catch (const UsageError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const scenario::ScenarioError& e) {
@@ -40,6 +42,30 @@ int run_guarded(std::string_view command, const CommandMain& command_main,
     return fail(kExitFailure, e.what());
   } catch (...) {
     return fail(kExitFailure, "failed with an exception that is not a std::exception");
+  }
+}
+
+}  // namespace
+
+int run_guarded(std::string_view command, const CommandMain& command_main,
+                const std::vector<std::string>& args) {
+  const auto fail = [&](int code, std::string_view message) {
+    std::cerr << "sliderlab " << command << ": " << one_line(command, message) << "\n";
+    return code;
+  };
+  // a stop request wins over whatever error the unwinding met on its way out
+  const auto stopped = [&](int signal_number) {
+    util::terminate_live_children(SIGTERM);
+    std::cerr << "sliderlab " << command << ": " << util::Interrupted(signal_number).what() << "\n";
+    return 128 + signal_number;
+  };
+  try {
+    return command_main(args);
+  } catch (const util::Interrupted& e) {
+    return stopped(e.signal_number());
+  } catch (...) {
+    if (util::interrupt_signal() != 0) return stopped(util::interrupt_signal());
+    return classify_current(fail);
   }
 }
 

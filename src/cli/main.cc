@@ -16,6 +16,7 @@
 #include "cli/render_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
+#include "util/interrupt.h"
 
 namespace {
 
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
+  sliderlab::util::install_interrupt_handlers();
   for (const Command& c : kCommands)
     if (command == c.name) return run_guarded(c.name, c.main, args);
   std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/interrupt.h"
+
 namespace sliderlab::sim {
 
 Simulation::Simulation(SimulationSetup setup)
@@ -87,6 +89,7 @@ RunResult Simulation::run() && {
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
   breakaway_.reserve(static_cast<size_t>(ticks_total_) + 1);
   while (tick_ < ticks_total_) {
+    util::throw_if_interrupted();
     if (!tick(result.trace)) {
       result.diverged = true;
       result.divergence = divergence_;
