@@ -58,14 +58,13 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values)
   return cases;
 }
 
-void plot_comparison(const std::vector<Run>& runs, const fs::path& out) {
-  if (!report::plotting_available()) return;
-  std::vector<report::PlotCase> plots;
-  for (const Run& run : runs)
-    plots.push_back(
-        {run.name, out / run.name / "trace.csv", run.scenario.observer_enabled, &run.result.trace});
-  const scenario::Scenario& first = runs.front().scenario;
-  report::plot_cases(plots, first.name, tracked_signal(first), out / "comparison.png");
+// the overlaid figure, from each run's columns recorded as it ran
+void plot_comparison(const std::vector<Run>& runs,
+                     const std::vector<report::PlotRecorder>& overlays, const fs::path& out) {
+  if (overlays.empty()) return;
+  std::vector<const report::PlotRecorder*> cases;
+  for (const report::PlotRecorder& overlay : overlays) cases.push_back(&overlay);
+  report::plot_recorded(cases, runs.front().scenario.name, out / "comparison.png");
 }
 
 }  // namespace
@@ -82,15 +81,24 @@ int compare_main(const std::vector<std::string>& args) {
          {},
          {}});
   const fs::path out = prepare_output(kCompare, options, runs);
-  simulate_all(runs);
+  // each run keeps only its columns for the overlaid figure, on the span of them all
+  std::vector<report::PlotRecorder> overlays;
+  if (options.plot && report::plotting_available())
+    for (const Run& run : runs)
+      overlays.emplace_back(run.name, run.scenario.observer_enabled, tracked_signal(run.scenario),
+                            plot_axis(runs));
   std::vector<std::vector<std::string>> labels;
-  for (const Run& run : runs) {
-    write_run(run, out / run.name, options.plot);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    Run& run = runs[i];
+    write_run(run, out / run.name,
+              {.plot = options.plot,
+               .trace_every = options.trace_every,
+               .overlay = overlays.empty() ? nullptr : &overlays[i]});
     if (!options.quiet) print_summary(run, out / run.name);
     labels.push_back({run.name});
   }
   const std::string markdown = write_table(out, "comparison", {"case"}, labels, runs);
-  if (options.plot) plot_comparison(runs, out);
+  plot_comparison(runs, overlays, out);
   if (!options.quiet) std::cout << "\n" << markdown;
   render_runs(runs, options);
   return exit_code(runs);

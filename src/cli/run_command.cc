@@ -21,8 +21,7 @@ int run_main(const std::vector<std::string>& args) {
   RunsOptions& options = parsed->options;
   std::vector<Run> runs = {{"", scenario::load(options.scenario, load_options(options)), {}, {}}};
   const std::filesystem::path out = prepare_output(kRun, options, runs);
-  simulate_all(runs);
-  write_run(runs.front(), out, options.plot);
+  write_run(runs.front(), out, {.plot = options.plot, .trace_every = options.trace_every});
   if (!options.quiet) print_summary(runs.front(), out);
   render_runs(runs, options);
   return exit_code(runs);

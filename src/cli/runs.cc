@@ -1,5 +1,6 @@
 #include "cli/runs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -9,6 +10,7 @@
 #include "report/plot.h"
 #include "scenario/describe.h"
 #include "scenario/unused.h"
+#include "sim/measured_run.h"
 #include "util/atomic_file.h"
 
 namespace sliderlab::cli {
@@ -63,7 +65,9 @@ po::options_description runs_options(const RunsCommand& command) {
         "render-fps", po::value<double>()->default_value(30), "video frames per second")(
         "render-speed", po::value<double>()->default_value(1),
         "simulated seconds per video second")("no-plot", po::bool_switch(),
-                                              "skip the gnuplot figure");
+                                              "skip the gnuplot figure")(
+        "trace-every", po::value<long>()->default_value(1),
+        "write every N-th row to trace.csv (and the last); metrics and plots use every tick");
   return d;
 }
 
@@ -94,6 +98,10 @@ std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
     if (o.render) throw UsageError("command line: --render: built without rendering");
 #endif
     o.plot = !vm["no-plot"].as<bool>();
+    o.trace_every = vm["trace-every"].as<long>();
+    if (o.trace_every < 1)
+      throw UsageError("command line: --trace-every: must be a whole number >= 1, not " +
+                       std::to_string(o.trace_every));
   }
   parsed.values = std::move(line.options);
   return parsed;
@@ -130,11 +138,34 @@ fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
   return out;
 }
 
+namespace {
+
+sim::SetupBuilder builder(const scenario::Scenario& s) {
+  return [&s] { return scenario::build_simulation(s); };
+}
+
+long planned_ticks(const scenario::Scenario& s) {
+  return sim::Simulation::planned_ticks(s.duration, s.dt);
+}
+
+}  // namespace
+
+report::Metrics simulate_metrics(const scenario::Scenario& s) {
+  return sim::simulate_measured(builder(s), tracked_signal(s), s.delay);
+}
+
 void simulate_all(std::vector<Run>& runs) {
-  for (Run& run : runs) {
-    run.result = sim::Simulation(scenario::build_simulation(run.scenario)).run();
-    run.metrics = sim::measure(run.result, tracked_signal(run.scenario), run.scenario.delay);
+  for (Run& run : runs) run.metrics = simulate_metrics(run.scenario);
+}
+
+report::PlotAxis plot_axis(const std::vector<Run>& runs) {
+  double end = 0;
+  for (const Run& run : runs) {
+    const report::PlotAxis axis =
+        report::PlotAxis::of_run(planned_ticks(run.scenario), run.scenario.dt);
+    end = std::max(end, axis.t1);
   }
+  return report::PlotAxis::spanning(0.0, end);
 }
 
 namespace {
@@ -149,15 +180,21 @@ std::string plot_title(const Run& run) {
 
 }  // namespace
 
-void write_run(const Run& run, const fs::path& dir, bool plot) {
+void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
+  const scenario::Scenario& s = run.scenario;
   fs::create_directories(dir);
-  report::write_trace_csv(run.result.trace, dir / "trace.csv");
+  report::TraceWriter trace(dir / "trace.csv", outputs.trace_every);
+  std::optional<report::PlotRecorder> plot;
+  if (outputs.plot && report::plotting_available())
+    plot.emplace(run.name, s.observer_enabled, tracked_signal(s),
+                 report::PlotAxis::of_run(planned_ticks(s), s.dt));
+  report::TraceSinks rows({&trace, plot ? &*plot : nullptr, outputs.overlay});
+  run.metrics = sim::simulate_measured(builder(s), tracked_signal(s), s.delay, &rows);
+  trace.commit();
+  run.dir = dir;
   util::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
-  util::write_file_atomically(dir / "scenario.ini", run.scenario.resolved_ini);
-  if (plot && report::plotting_available())
-    report::plot_cases(
-        {{run.name, dir / "trace.csv", run.scenario.observer_enabled, &run.result.trace}},
-        plot_title(run), tracked_signal(run.scenario), dir / "plot.png");
+  util::write_file_atomically(dir / "scenario.ini", s.resolved_ini);
+  if (plot) report::plot_recorded({&*plot}, plot_title(run), dir / "plot.png");
 }
 
 void print_summary(const Run& run, const fs::path& dir) {
@@ -204,7 +241,8 @@ void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
 #ifdef SLIDERLAB_HAVE_RENDER
   std::vector<render::Lane> lanes;
   for (const Run& run : runs)
-    lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.result.trace});
+    lanes.push_back({run.name.empty() ? run.scenario.name : run.name,
+                     report::read_trace_csv(run.dir / "trace.csv")});
   const render::RenderResult result = render::render_lanes(lanes, options.render_options);
   if (!options.quiet)
     std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",
@@ -216,7 +254,7 @@ void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
 
 int exit_code(const std::vector<Run>& runs) {
   for (const Run& run : runs)
-    if (run.result.diverged) return kExitDiverged;
+    if (run.metrics.diverged) return kExitDiverged;
   return kExitOk;
 }
 

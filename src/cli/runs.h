@@ -2,9 +2,12 @@
 //
 //   SCENARIO.ini + --section.key=value + the command's own keys → Scenario per run
 //     → [build every loop, check the render options]  (bad input stops here, nothing written)
-//     → [simulate] → Run (trace, metrics)
-//     → DIR/trace.csv, metrics.json, scenario.ini (every key as used), plot.png
-//     → OUT/STEM.csv and OUT/STEM.md (one row per run), a summary, OUT/render (frames, mp4)
+//     → [simulate, each row streamed as it ticks] → DIR/trace.csv (every --trace-every
+//       th row), the metrics and the plot's pixel columns → Run (metrics)
+//     → DIR/metrics.json, scenario.ini (every key as used), plot.png
+//     → OUT/STEM.csv and OUT/STEM.md (one row per run), a summary, OUT/render (frames, mp4,
+//       from the trace.csv files)
+// No run is held in memory: memory does not grow with a run's length.
 //
 // A command describes itself with a RunsCommand and strings these steps together; the
 // scenario's choice fields are read here through one small function each.
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "report/metrics.h"
+#include "report/plot.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 #ifdef SLIDERLAB_HAVE_RENDER
@@ -39,14 +43,16 @@ struct RunsOptions {
   std::vector<std::string> scenario_keys;  // --section.key=value
   std::filesystem::path out;               // empty: the command's default folder
   bool quiet = false;
-  bool plot = true;     // gnuplot figures (with gnuplot on PATH)
-  bool render = false;  // frames and an mp4 in OUT/render
+  bool plot = true;      // gnuplot figures (with gnuplot on PATH)
+  bool render = false;   // frames and an mp4 in OUT/render
+  long trace_every = 1;  // trace.csv keeps every N-th row (and the last)
 #ifdef SLIDERLAB_HAVE_RENDER
   render::RenderOptions render_options;  // out_dir set by prepare_output
 #endif
 };
 
-// --help, --out, --quiet and, for a command that shows its runs, --render* and --no-plot.
+// --help, --out, --quiet and, for a command that shows its runs, --render*, --no-plot and
+// --trace-every.
 // The command adds its own options after these.
 boost::program_options::options_description runs_options(const RunsCommand& command);
 
@@ -67,8 +73,8 @@ scenario::LoadOptions load_options(const RunsOptions& options);
 struct Run {
   std::string name;  // "" for a single run, else the case or grid point
   scenario::Scenario scenario;
-  sim::RunResult result;
-  report::Metrics metrics;
+  std::filesystem::path dir;  // where write_run put its files ("" before, or unwritten)
+  report::Metrics metrics;    // with its divergence
 };
 
 // Builds every run's loop and checks the render options against the first run's length,
@@ -77,11 +83,29 @@ struct Run {
 std::filesystem::path prepare_output(const RunsCommand& command, RunsOptions& options,
                                      const std::vector<Run>& runs);
 
-// Simulates each run and measures it.
+// Simulate and measure only: the run's metrics (with its divergence), writing nothing
+// and holding no trace.
+report::Metrics simulate_metrics(const scenario::Scenario& s);
+
+// Simulates each run and measures it (simulate_metrics), writing nothing.
 void simulate_all(std::vector<Run>& runs);
 
-// DIR/trace.csv, metrics.json, scenario.ini and, with plot, plot.png.
-void write_run(const Run& run, const std::filesystem::path& dir, bool plot);
+struct RunOutputs {
+  bool plot = true;                         // DIR/plot.png (with gnuplot on PATH)
+  long trace_every = 1;                     // trace.csv keeps every N-th row (and the last)
+  report::PlotRecorder* overlay = nullptr;  // also records the run's rows (compare's figure)
+};
+
+// Simulates the run and measures it (run.metrics, run.dir = dir) while streaming
+// DIR/trace.csv; then DIR/metrics.json, scenario.ini and, with plot, plot.png. Files
+// appear only complete; an interrupted run leaves no trace.csv.
+void write_run(Run& run, const std::filesystem::path& dir, const RunOutputs& outputs);
+inline void write_run(Run& run, const std::filesystem::path& dir, bool plot) {
+  write_run(run, dir, RunOutputs{.plot = plot});
+}
+
+// The span the figure of these runs shows: from 0 to the latest planned last row.
+report::PlotAxis plot_axis(const std::vector<Run>& runs);
 
 // A few lines on the run: what it is, its metrics, where it went.
 void print_summary(const Run& run, const std::filesystem::path& dir);
@@ -93,7 +117,8 @@ std::string write_table(const std::filesystem::path& out, const std::string& ste
                         const std::vector<std::vector<std::string>>& labels,
                         const std::vector<Run>& runs);
 
-// The runs as lanes of one video in OUT/render, when --render asked for it.
+// The runs as lanes of one video in OUT/render, when --render asked for it, from the
+// trace.csv each write_run left.
 void render_runs(const std::vector<Run>& runs, const RunsOptions& options);
 
 // 3 when any run diverged, else 0.

@@ -90,9 +90,10 @@ int sweep_main(const std::vector<std::string>& args) {
     runs.push_back({point_name(i), scenario::load(options.scenario, load), {}, {}});
   }
   const std::filesystem::path out = prepare_output(kSweep, options, runs);
-  simulate_all(runs);
   if (traces)
-    for (const Run& run : runs) write_run(run, out / run.name, false);
+    for (Run& run : runs) write_run(run, out / run.name, false);
+  else
+    simulate_all(runs);
   const std::string markdown = write_table(out, "sweep", columns, points, runs);
   if (!options.quiet) std::cout << markdown;
   return exit_code(runs);

@@ -5,28 +5,30 @@
 
 namespace sliderlab::report {
 
+ColumnBuilder::ColumnBuilder(double t0, double t1, int width)
+    : t0_(t0), t1_(t1), scale_(static_cast<double>(width) / (t1 - t0)), width_(width) {}
+
+void ColumnBuilder::add(double t, double y) {
+  if (t < t0_ || t > t1_ || !std::isfinite(y)) return;
+  const long index = std::min(static_cast<long>((t - t0_) * scale_), width_ - 1);
+  if (index != current_) {
+    columns_.push_back({t, t, y, y, y, y, 0.0});
+    current_ = index;
+    return;
+  }
+  Column& c = columns_.back();
+  c.variation += std::abs(y - c.last);
+  c.t_last = t;
+  c.last = y;
+  c.min = std::min(c.min, y);
+  c.max = std::max(c.max, y);
+}
+
 std::vector<Column> decimate(std::span<const double> t, std::span<const double> y, double t0,
                              double t1, int width) {
-  std::vector<Column> columns;
-  const double scale = static_cast<double>(width) / (t1 - t0);
-  long current = -1;
-  for (size_t k = 0; k < t.size() && k < y.size(); ++k) {
-    if (t[k] < t0 || t[k] > t1 || !std::isfinite(y[k])) continue;
-    const long index =
-        std::min(static_cast<long>((t[k] - t0) * scale), static_cast<long>(width) - 1);
-    if (index != current) {
-      columns.push_back({t[k], t[k], y[k], y[k], y[k], y[k], 0.0});
-      current = index;
-      continue;
-    }
-    Column& c = columns.back();
-    c.variation += std::abs(y[k] - c.last);
-    c.t_last = t[k];
-    c.last = y[k];
-    c.min = std::min(c.min, y[k]);
-    c.max = std::max(c.max, y[k]);
-  }
-  return columns;
+  ColumnBuilder builder(t0, t1, width);
+  for (size_t k = 0; k < t.size() && k < y.size(); ++k) builder.add(t[k], y[k]);
+  return builder.columns();
 }
 
 bool is_band(const Column& column, double pixel) {

@@ -24,10 +24,24 @@ struct Column {
   double variation = 0;  // sum of |y_{k+1} - y_k| between the column's own samples
 };
 
-// Splits [t0, t1] into `width` equal columns and summarises the samples in each (a
-// sample at t1 counts in the last column; samples outside [t0, t1] or not finite, as a
-// diverged run's last, are skipped, as are columns without samples). t increasing, t and y of one
-// length, width > 0, t1 > t0.
+// Splits [t0, t1] into `width` equal columns and summarises the samples in each as they
+// arrive, so a series of any length costs one Column per pixel (a sample at t1 counts in
+// the last column; samples outside [t0, t1] or not finite, as a diverged run's last, are
+// skipped, as are columns without samples). t increasing, width > 0, t1 > t0.
+class ColumnBuilder {
+ public:
+  ColumnBuilder(double t0, double t1, int width);
+  void add(double t, double y);
+  const std::vector<Column>& columns() const { return columns_; }
+
+ private:
+  double t0_, t1_, scale_;
+  long width_;
+  long current_ = -1;  // column of the latest sample
+  std::vector<Column> columns_;
+};
+
+// The same for a whole series at once; t and y of one length.
 std::vector<Column> decimate(std::span<const double> t, std::span<const double> y, double t0,
                              double t1, int width);
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <unsupported/Eigen/FFT>
 
 namespace sliderlab::report {
@@ -22,67 +24,13 @@ std::string newtons(double x) {
   return quantity(x, "N");
 }
 
-struct Range {
-  double low = INFINITY;
-  double high = -INFINITY;
-  void add(double x) {
-    low = std::min(low, x);
-    high = std::max(high, x);
-  }
-  double span() const { return high >= low ? high - low : 0.0; }
-};
-
-// the effort metrics, over every row
-void measure_effort(const std::vector<TraceRow>& rows, Metrics& m) {
-  double sum_squares = 0;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    sum_squares += rows[i].u * rows[i].u;
-    m.u_peak = std::max(m.u_peak, std::abs(rows[i].u));
-    if (i > 0) m.u_total_variation += std::abs(rows[i].u - rows[i - 1].u);
-  }
-  m.u_rms = std::sqrt(sum_squares / static_cast<double>(rows.size()));
-}
-
-// stalled: friction somewhere and the force on the body apart from it never above break-away
-void measure_stall(const std::vector<TraceRow>& rows, const std::vector<double>& breakaway,
-                   Metrics& m) {
-  if (breakaway.size() != rows.size()) return;
-  double least_margin = INFINITY;
-  size_t closest = 0;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const double applied = std::abs(rows[i].u_delayed + rows[i].F_comp + rows[i].d);
-    m.peak_applied_force = std::max(m.peak_applied_force, applied);
-    m.breakaway_force = std::max(m.breakaway_force, breakaway[i]);
-    if (breakaway[i] - applied < least_margin) {
-      least_margin = breakaway[i] - applied;
-      closest = i;
-    }
-  }
-  m.stalled = m.breakaway_force > 0 && least_margin >= 0;
-  if (m.stalled) {
-    const TraceRow& r = rows[closest];
-    char at[48];
-    std::snprintf(at, sizeof at, "%.4g s", r.t);
-    m.stall =
-        "the force on the body apart from friction, |u_delayed + F_comp + d|, never exceeds "
-        "the break-away force (closest at t = " +
-        std::string(at) + ": " + newtons(std::abs(r.u_delayed + r.F_comp + r.d)) + " against " +
-        newtons(breakaway[closest]) + ")";
-  }
-}
-
 // settled: inside the band to the end and a quiet tail; also fills the settling time
-void judge_settling(const std::vector<TraceRow>& rows, const std::vector<double>& error,
-                    double final_reference, Metrics& m) {
-  const double band = kBand * std::abs(final_reference);
-  long last_outside = -1;
-  for (size_t i = 0; i < rows.size(); ++i)
-    if (std::abs(error[i]) > band) last_outside = static_cast<long>(i);
+void judge_settling(long rows, long last_outside, double settled_from, double band, Metrics& m) {
   const double force_scale = m.breakaway_force > 0 ? m.breakaway_force : m.u_peak;
   const double force_limit = kQuietForceFraction * force_scale;
   std::string why;
   const auto add = [&](const std::string& reason) { why += (why.empty() ? "" : "; ") + reason; };
-  if (static_cast<size_t>(last_outside + 1) >= rows.size()) add("ends outside the 2 % band");
+  if (last_outside + 1 >= rows) add("ends outside the 2 % band");
   if (m.tail_error_pp > band)
     add("tail error swings " +
         quantity(m.tail_error_pp, m.tracked == TrackedSignal::position ? "m" : "m/s") +
@@ -95,12 +43,44 @@ void judge_settling(const std::vector<TraceRow>& rows, const std::vector<double>
         newtons(force_limit));
   m.settled = why.empty();
   m.not_settled = why;
-  if (!why.empty()) return;
-  m.settling_time_2pct =
-      last_outside < 0 ? rows.front().t : rows[static_cast<size_t>(last_outside) + 1].t;
+  if (why.empty()) m.settling_time_2pct = settled_from;
+}
+
+// same bits: a plan's final reference must be the very value the last row holds
+bool same_value(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
 }  // namespace
+
+void StallWatch::add(const TraceRow& row, double breakaway) {
+  const double applied = std::abs(row.u_delayed + row.F_comp + row.d);
+  peak_applied_ = std::max(peak_applied_, applied);
+  largest_breakaway_ = std::max(largest_breakaway_, breakaway);
+  // the closest row is row 0 until a smaller margin comes
+  if (empty_ || breakaway - applied < least_margin_) {
+    if (breakaway - applied < least_margin_) least_margin_ = breakaway - applied;
+    empty_ = false;
+    closest_t_ = row.t;
+    closest_applied_ = applied;
+    closest_breakaway_ = breakaway;
+  }
+}
+
+// stalled: friction somewhere and the force on the body apart from it never above break-away
+void StallWatch::apply(Metrics& m) const {
+  m.peak_applied_force = peak_applied_;
+  m.breakaway_force = largest_breakaway_;
+  m.stalled = m.breakaway_force > 0 && least_margin_ >= 0;
+  if (!m.stalled) return;
+  char at[48];
+  std::snprintf(at, sizeof at, "%.4g s", closest_t_);
+  m.stall =
+      "the force on the body apart from friction, |u_delayed + F_comp + d|, never exceeds "
+      "the break-away force (closest at t = " +
+      std::string(at) + ": " + newtons(closest_applied_) + " against " +
+      newtons(closest_breakaway_) + ")";
+}
 
 std::optional<double> dominant_frequency(std::vector<double> x, double dt) {
   const size_t n = x.size();
@@ -146,75 +126,150 @@ std::optional<double> dominant_frequency(std::vector<double> x, double dt) {
   return (static_cast<double>(peak) + offset) / (static_cast<double>(padded) * dt);
 }
 
-Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay,
-                        const std::vector<double>& breakaway) {
-  Metrics m;
-  m.tracked = tracked;
-  const auto& rows = trace.rows;
-  if (rows.empty()) return m;
-  const bool position = tracked == TrackedSignal::position;
-  const auto reference = [&](const TraceRow& r) { return position ? r.r_p : r.r_v; };
-  const auto output = [&](const TraceRow& r) { return position ? r.p : r.v; };
-  std::vector<double> error(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i) error[i] = reference(rows[i]) - output(rows[i]);
+MetricsAccumulator::MetricsAccumulator(const MetricsPlan& plan)
+    : plan_(plan), band_(kBand * std::abs(plan.final_reference)) {
+  if (!(plan.reference_delay >= 0))
+    throw std::invalid_argument("metrics: the reference delay must be >= 0 s");
+}
 
-  for (size_t i = 0; i + 1 < rows.size(); ++i) {
-    const double e = error[i];
-    const double dt = rows[i + 1].t - rows[i].t;
-    m.iae += std::abs(e) * dt;
-    m.ise += e * e * dt;
+void MetricsAccumulator::use_stall(const StallWatch& stall) {
+  stall_ = stall;
+  stall_given_ = true;
+}
+
+void MetricsAccumulator::add(const TraceRow& row, double breakaway) {
+  const bool position = plan_.tracked == TrackedSignal::position;
+  const double reference = position ? row.r_p : row.r_v;
+  const double output = position ? row.p : row.v;
+  const double e = reference - output;
+  if (rows_ > 0) {
+    const double dt = row.t - previous_t_;
+    iae_ += std::abs(previous_e_) * dt;
+    ise_ += previous_e_ * previous_e_ * dt;
+    u_total_variation_ += std::abs(row.u - previous_u_);
   }
-  // rows are evenly spaced by dt, each one tick long
-  const double dt = rows.size() > 1 ? rows[1].t - rows[0].t : 0.0;
-  m.duration = static_cast<double>(rows.size()) * dt;
-  m.final_error = error.back();
+  sum_squares_ += row.u * row.u;
+  u_peak_ = std::max(u_peak_, std::abs(row.u));
+  if (!stall_given_) stall_.add(row, breakaway);
+  if (rows_ == 0) settled_from_ = row.t;
+  if (std::abs(e) > band_)
+    last_outside_ = rows_;
+  else if (last_outside_ == rows_ - 1)
+    settled_from_ = row.t;
+  worst_past_reference_ = std::max(worst_past_reference_, (output - plan_.final_reference) *
+                                                              (plan_.final_reference > 0 ? 1 : -1));
+  // the tail needs dt, the spacing of rows 0 and 1
+  if (rows_ == 0) {
+    first_ = row;
+    first_e_ = e;
+  } else {
+    if (rows_ == 1) {
+      start_tail(row.t - first_.t);
+      add_timed(first_, first_e_);
+    }
+    add_timed(row, e);
+  }
+  previous_t_ = row.t;
+  previous_e_ = e;
+  previous_u_ = row.u;
+  last_reference_ = reference;
+  final_error_ = e;
+  ++rows_;
+}
+
+void MetricsAccumulator::start_tail(double dt) {
+  timed_ = true;
+  dt_ = dt;
   // the last 10 % of the ticks; the margin keeps a row on the boundary despite rounding
-  const double tail_start = rows.front().t + 0.9 * m.duration - 1e-9 * dt;
-
-  measure_effort(rows, m);
-  measure_stall(rows, breakaway, m);
-
-  const double final_reference = reference(rows.back());
-  bool constant_tail = true;
-  double sum = 0;
-  double sum_delayed = 0;
-  Range e_range, v_range, u_range, f_hat_range;
-  std::vector<double> tail_error;
-  const long lag = dt > 0 ? std::lround(reference_delay / dt) : 0;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const TraceRow& r = rows[i];
-    if (r.t < tail_start) continue;
-    if (reference(r) != final_reference) constant_tail = false;
-    const double e = std::abs(error[i]);
-    sum += e;
-    m.max_tail_error = std::max(m.max_tail_error, e);
-    // the delayed reference is the row Td earlier
-    const long j = static_cast<long>(i) - lag;
-    const double delayed_reference = j >= 0 ? reference(rows[static_cast<size_t>(j)]) : 0.0;
-    sum_delayed += std::abs(delayed_reference - output(r));
-    e_range.add(error[i]);
-    v_range.add(r.v);
-    u_range.add(r.u);
-    f_hat_range.add(r.F_hat);
-    tail_error.push_back(error[i]);
+  const double duration = static_cast<double>(plan_.rows) * dt;
+  tail_start_ = first_.t + 0.9 * duration - 1e-9 * dt;
+  // the delayed reference is the row Td earlier (none before row 0)
+  if (dt > 0) {
+    const double lag_rows = plan_.reference_delay / dt;
+    lag_ = lag_rows < static_cast<double>(plan_.rows) ? std::lround(lag_rows) : plan_.rows;
   }
-  const size_t count = tail_error.size();
-  m.steady_state_error = count ? sum / static_cast<double>(count) : 0.0;
-  m.steady_state_error_delayed = count ? sum_delayed / static_cast<double>(count) : 0.0;
-  m.tail_error_pp = e_range.span();
-  m.tail_velocity_pp = v_range.span();
-  m.tail_u_pp = u_range.span();
-  m.tail_f_hat_pp = f_hat_range.span();
-  m.tail_error_frequency_hz = dominant_frequency(std::move(tail_error), dt);
+  if (lag_ > 0 && lag_ < plan_.rows) recent_references_.assign(static_cast<size_t>(lag_), 0.0);
+  tail_error_.reserve(static_cast<size_t>(std::max(plan_.rows / 10 + 2, 0L)));
+}
 
-  if (final_reference != 0.0 && constant_tail) {
-    judge_settling(rows, error, final_reference, m);
-    double worst = 0;
-    for (const TraceRow& r : rows)
-      worst = std::max(worst, (output(r) - final_reference) * (final_reference > 0 ? 1 : -1));
-    m.overshoot_pct = 100.0 * worst / std::abs(final_reference);
+// the tail's sums, ranges and samples; rows arrive here in order, each once
+void MetricsAccumulator::add_timed(const TraceRow& row, double e) {
+  const bool position = plan_.tracked == TrackedSignal::position;
+  const double reference = position ? row.r_p : row.r_v;
+  const long index = timed_rows_++;
+  double delayed_reference = 0.0;
+  if (lag_ == 0) {
+    delayed_reference = reference;
+  } else if (!recent_references_.empty()) {
+    double& slot = recent_references_[static_cast<size_t>(index % lag_)];
+    if (index >= lag_) delayed_reference = slot;
+    slot = reference;
+  }
+  if (row.t < tail_start_) return;
+  if (reference != plan_.final_reference) constant_tail_ = false;
+  tail_sum_ += std::abs(e);
+  tail_max_ = std::max(tail_max_, std::abs(e));
+  tail_sum_delayed_ += std::abs(delayed_reference - (position ? row.p : row.v));
+  e_range_.add(e);
+  v_range_.add(row.v);
+  u_range_.add(row.u);
+  f_hat_range_.add(row.F_hat);
+  tail_error_.push_back(e);
+}
+
+MetricsPlan MetricsAccumulator::actual_plan() const {
+  MetricsPlan plan = plan_;
+  plan.rows = rows_;
+  plan.final_reference = last_reference_;
+  return plan;
+}
+
+std::optional<Metrics> MetricsAccumulator::finish() {
+  Metrics m;
+  m.tracked = plan_.tracked;
+  if (rows_ != plan_.rows || (rows_ > 0 && !same_value(last_reference_, plan_.final_reference)))
+    return std::nullopt;
+  if (rows_ == 0) return m;
+  if (!timed_) {  // a single row: no spacing, the row is its own tail
+    start_tail(0.0);
+    add_timed(first_, first_e_);
+  }
+  m.iae = iae_;
+  m.ise = ise_;
+  m.duration = static_cast<double>(rows_) * dt_;
+  m.final_error = final_error_;
+  m.u_peak = u_peak_;
+  m.u_total_variation = u_total_variation_;
+  m.u_rms = std::sqrt(sum_squares_ / static_cast<double>(rows_));
+  if (plan_.breakaway || stall_given_) stall_.apply(m);
+  const size_t count = tail_error_.size();
+  m.max_tail_error = tail_max_;
+  m.steady_state_error = count ? tail_sum_ / static_cast<double>(count) : 0.0;
+  m.steady_state_error_delayed = count ? tail_sum_delayed_ / static_cast<double>(count) : 0.0;
+  m.tail_error_pp = e_range_.span();
+  m.tail_velocity_pp = v_range_.span();
+  m.tail_u_pp = u_range_.span();
+  m.tail_f_hat_pp = f_hat_range_.span();
+  m.tail_error_frequency_hz = dominant_frequency(std::move(tail_error_), dt_);
+  const double final_reference = last_reference_;
+  if (final_reference != 0.0 && constant_tail_) {
+    judge_settling(rows_, last_outside_, settled_from_, band_, m);
+    m.overshoot_pct = 100.0 * worst_past_reference_ / std::abs(final_reference);
   }
   return m;
+}
+
+Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay,
+                        const std::vector<double>& breakaway) {
+  const auto& rows = trace.rows;
+  MetricsPlan plan{tracked, reference_delay, static_cast<long>(rows.size()), 0.0,
+                   !rows.empty() && breakaway.size() == rows.size()};
+  if (!rows.empty())
+    plan.final_reference = tracked == TrackedSignal::position ? rows.back().r_p : rows.back().r_v;
+  MetricsAccumulator accumulator(plan);
+  for (size_t i = 0; i < rows.size(); ++i)
+    accumulator.add(rows[i], plan.breakaway ? breakaway[i] : 0.0);
+  return *accumulator.finish();
 }
 
 std::string metrics_json(const Metrics& m) {

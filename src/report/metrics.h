@@ -34,9 +34,18 @@
 //   force never exceeds the break-away, |u_delayed + F_comp + d| <= breakaway at every
 //   row; stall says by how little. breakaway_force is the largest break-away of the run,
 //   peak_applied_force the largest |u_delayed + F_comp + d|.
+//
+// Rows → MetricsAccumulator (a TraceSink) → Metrics, as the run ticks: every metric is a
+// running sum, extreme or count, but for the tail, known in advance from the planned row
+// count, which keeps only its error samples (for the frequency) and the references of the
+// last Td (for the delayed error). The final reference, needed from the first row on for
+// the settling band and the overshoot, is planned too (the reference signal at the last
+// row's t). compute_metrics feeds a whole trace through the same accumulator.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,6 +94,80 @@ struct Metrics {
 
 // largest tail p-p of u and F_hat of a quiet tail, as a fraction of the force scale
 inline constexpr double kQuietForceFraction = 0.01;
+
+// The smallest and largest of the values added.
+struct ValueRange {
+  double low = INFINITY;
+  double high = -INFINITY;
+  void add(double x) {
+    low = std::min(low, x);
+    high = std::max(high, x);
+  }
+  double span() const { return high >= low ? high - low : 0.0; }
+};
+
+// The stall verdict's running part: the largest applied and break-away forces and the row
+// where the applied force came closest to the break-away.
+class StallWatch {
+ public:
+  void add(const TraceRow& row, double breakaway);  // breakaway at row.t, N
+  void apply(Metrics& m) const;                     // breakaway_force ... stall
+
+ private:
+  double peak_applied_ = 0, largest_breakaway_ = 0;
+  bool empty_ = true;
+  double least_margin_ = INFINITY;  // breakaway - applied, N
+  double closest_t_ = 0, closest_applied_ = 0, closest_breakaway_ = 0;
+};
+
+// What the accumulator must know before the first row.
+struct MetricsPlan {
+  TrackedSignal tracked = TrackedSignal::position;
+  double reference_delay = 0;  // Td, s, >= 0, for steady_state_error_delayed
+  long rows = 0;               // rows the run will give
+  double final_reference = 0;  // tracked reference of its last row
+  bool breakaway = true;       // rows carry the break-away force (false: no stall verdict)
+};
+
+class MetricsAccumulator : public TraceSink {
+ public:
+  explicit MetricsAccumulator(const MetricsPlan& plan);
+  void add(const TraceRow& row, double breakaway) override;
+  // the stall verdict from a watch kept elsewhere, in place of the rows' break-away
+  void use_stall(const StallWatch& stall);
+  // The metrics, or nullopt when the rows did not follow the plan (a run that stopped
+  // early: run it again with actual_plan()). diverged and divergence are left to the caller.
+  // Call once, after the last row.
+  std::optional<Metrics> finish();
+  MetricsPlan actual_plan() const;  // the plan with the rows seen and the last reference
+
+ private:
+  void start_tail(double dt);  // once dt is known: the tail's start and the reference lag
+  void add_timed(const TraceRow& row, double e);
+
+  MetricsPlan plan_;
+  double band_ = 0;  // settling band, from the planned final reference
+  long rows_ = 0;
+  long timed_rows_ = 0;  // rows the tail has seen
+  TraceRow first_{};     // row 0, measured once dt is known
+  double first_e_ = 0;
+  bool timed_ = false;  // dt known
+  double dt_ = 0, tail_start_ = 0;
+  long lag_ = 0;                           // Td in rows
+  std::vector<double> recent_references_;  // the last lag references, a ring
+  double previous_t_ = 0, previous_e_ = 0, previous_u_ = 0, last_reference_ = 0;
+  double iae_ = 0, ise_ = 0, sum_squares_ = 0, u_peak_ = 0, u_total_variation_ = 0;
+  StallWatch stall_;
+  bool stall_given_ = false;
+  long last_outside_ = -1;           // last row outside the band
+  double settled_from_ = 0;          // t of the row after it (row 0's t when none)
+  double worst_past_reference_ = 0;  // largest (y - r_final) sign(r_final)
+  bool constant_tail_ = true;
+  double tail_sum_ = 0, tail_sum_delayed_ = 0, tail_max_ = 0;
+  ValueRange e_range_, v_range_, u_range_, f_hat_range_;
+  std::vector<double> tail_error_;
+  double final_error_ = 0;
+};
 
 // reference_delay: Td, s, for steady_state_error_delayed; breakaway: the rig friction's
 // break-away force at each row's t, N (empty: unknown, no stall verdict)

@@ -115,16 +115,6 @@ struct Curve {
   Envelope envelope;
 };
 
-std::vector<Column> columns_of(const Trace& trace, const Value& value, double t0, double t1,
-                               int width) {
-  std::vector<double> t(trace.rows.size()), y(trace.rows.size());
-  for (size_t k = 0; k < trace.rows.size(); ++k) {
-    t[k] = trace.rows[k].t;
-    y[k] = value(trace.rows[k]);
-  }
-  return decimate(t, y, t0, t1, width);
-}
-
 // [low, high] of every curve, widened by margin x span on each side (a flat panel by
 // margin x its level, or by margin when that is 0).
 std::pair<double, double> y_range(const std::vector<Curve>& curves, double margin) {
@@ -184,18 +174,49 @@ std::string screen(double px, double total) {
 
 }  // namespace
 
-std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
-                        const std::string& title, TrackedSignal tracked, const PlotLayout& layout) {
-  const std::vector<PanelSpec> panels = panels_for(tracked);
+PlotAxis PlotAxis::spanning(double t0, double t1) {
+  if (!(t1 > t0)) t1 = t0 + 1;  // a run stopped at its first tick still gets an axis
+  return {t0, t1};
+}
+
+PlotAxis PlotAxis::of_run(long ticks, double dt) {
+  return spanning(0.0, static_cast<double>(ticks - 1) * dt);
+}
+
+PlotRecorder::PlotRecorder(std::string name, bool estimate, TrackedSignal tracked, PlotAxis axis,
+                           const PlotLayout& layout)
+    : name_(std::move(name)), estimate_(estimate), tracked_(tracked), axis_(axis) {
+  const int width = layout.plot_width();
+  for (const PanelSpec& panel : panels_for(tracked)) {
+    series_.emplace_back();
+    for (const SeriesSpec& s : panel.series)
+      if (!s.needs_estimate || estimate) series_.back().emplace_back(axis.t0, axis.t1, width);
+    references_.emplace_back(axis.t0, axis.t1, width);
+  }
+}
+
+void PlotRecorder::add(const TraceRow& row, double) {
+  static const std::vector<PanelSpec> position = panels_for(TrackedSignal::position);
+  static const std::vector<PanelSpec> velocity = panels_for(TrackedSignal::velocity);
+  const std::vector<PanelSpec>& panels = tracked_ == TrackedSignal::position ? position : velocity;
+  for (size_t i = 0; i < panels.size(); ++i) {
+    size_t k = 0;
+    for (const SeriesSpec& s : panels[i].series)
+      if (!s.needs_estimate || estimate_) series_[i][k++].add(row.t, s.value(row));
+    if (panels[i].reference) references_[i].add(row.t, panels[i].reference(row));
+  }
+}
+
+const std::vector<Column>& PlotRecorder::reference(size_t panel) const {
+  return references_[panel].columns();
+}
+
+std::string recorded_plot_script(const std::vector<const PlotRecorder*>& cases,
+                                 const std::string& title, const PlotLayout& layout) {
+  const std::vector<PanelSpec> panels = panels_for(cases.front()->tracked());
   const double height = layout.height(panels.size());
   const double width = layout.width;
-  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
-  for (const Trace* trace : traces) {
-    t0 = std::min(t0, trace->rows.front().t);
-    t1 = std::max(t1, trace->rows.back().t);
-  }
-  if (!(t1 > t0)) t1 = t0 + 1;  // a run stopped at its first tick still gets an axis
-  const int columns = layout.plot_width();
+  const auto [t0, t1] = cases.front()->axis();
   const int plot_height = layout.panel_height;
 
   std::string data;
@@ -207,23 +228,21 @@ std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<co
   for (size_t i = 0; i < panels.size(); ++i) {
     const PanelSpec& panel = panels[i];
     std::vector<Curve> curves;
-    for (size_t c = 0; c < cases.size(); ++c)
+    for (size_t c = 0; c < cases.size(); ++c) {
+      size_t k = 0;
+      const std::string& name = cases[c]->name();
       for (const SeriesSpec& s : panel.series) {
-        if (s.needs_estimate && !cases[c].estimate) continue;
-        curves.push_back({cases[c].name.empty() ? s.label : cases[c].name + " " + s.label,
+        if (s.needs_estimate && !cases[c]->estimate()) continue;
+        curves.push_back({name.empty() ? s.label : name + " " + s.label,
                           case_colours()[c % case_colours().size()],
                           s.dash,
-                          columns_of(*traces[c], s.value, t0, t1, columns),
+                          cases[c]->series(i)[k++].columns(),
                           false,
                           {}});
       }
+    }
     if (panel.reference)  // last, drawn over the curves that reach it
-      curves.push_back({panel.reference_label,
-                        "black",
-                        2,
-                        columns_of(*traces.front(), panel.reference, t0, t1, columns),
-                        true,
-                        {}});
+      curves.push_back({panel.reference_label, "black", 2, cases.front()->reference(i), true, {}});
     const auto [low, high] = y_range(curves, layout.margin);
     const double pixel = (high - low) / plot_height;
 
@@ -261,6 +280,46 @@ std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<co
   return data + g.str();
 }
 
+void plot_recorded(const std::vector<const PlotRecorder*>& cases, const std::string& title,
+                   const std::filesystem::path& png, const PlotLayout& layout) {
+  gnuplot_png(png, layout.width, layout.height(panels_for(cases.front()->tracked()).size()),
+              recorded_plot_script(cases, title, layout));
+}
+
+namespace {
+
+// each trace recorded on the span of all of them
+std::vector<PlotRecorder> record_traces(const std::vector<PlotCase>& cases,
+                                        const std::vector<const Trace*>& traces,
+                                        TrackedSignal tracked, const PlotLayout& layout) {
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const Trace* trace : traces) {
+    t0 = std::min(t0, trace->rows.front().t);
+    t1 = std::max(t1, trace->rows.back().t);
+  }
+  const PlotAxis axis = PlotAxis::spanning(t0, t1);
+  std::vector<PlotRecorder> recorders;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    recorders.emplace_back(cases[c].name, cases[c].estimate, tracked, axis, layout);
+    for (const TraceRow& row : traces[c]->rows) recorders.back().add(row, 0.0);
+  }
+  return recorders;
+}
+
+std::vector<const PlotRecorder*> pointers(const std::vector<PlotRecorder>& recorders) {
+  std::vector<const PlotRecorder*> out;
+  for (const PlotRecorder& r : recorders) out.push_back(&r);
+  return out;
+}
+
+}  // namespace
+
+std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
+                        const std::string& title, TrackedSignal tracked, const PlotLayout& layout) {
+  return recorded_plot_script(pointers(record_traces(cases, traces, tracked, layout)), title,
+                              layout);
+}
+
 void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
                 const std::filesystem::path& png, const PlotLayout& layout) {
   std::vector<Trace> read;  // traces read from their CSV, kept while the script is built
@@ -273,8 +332,7 @@ void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, Tr
       throw std::runtime_error(png.string() + ": the trace of " +
                                (c.name.empty() ? "the run" : c.name) + " is empty");
   }
-  gnuplot_png(png, layout.width, layout.height(panels_for(tracked).size()),
-              plot_script(cases, traces, title, tracked, layout));
+  plot_recorded(pointers(record_traces(cases, traces, tracked, layout)), title, png, layout);
 }
 
 }  // namespace sliderlab::report

@@ -1,8 +1,13 @@
 // Plots of runs with gnuplot (pngcairo), one figure for one or several cases:
 //
-//   traces → per panel and case the series (p, v, forces, friction) → decimated to the
-//   panel's pixel columns (report/decimate.h) → a gnuplot script with the data inline
-//   → png
+//   rows (as a run ticks, or a trace) → PlotRecorder: per panel the case's series (p, v,
+//   forces, friction) decimated to the panel's pixel columns as they arrive
+//   (report/decimate.h) → a gnuplot script with the data inline → png
+//
+// A recorder costs a few kB per case whatever the run's length, so a figure of several
+// long runs overlaid keeps only their columns. Its time axis is fixed before the first
+// row: a run's planned span (PlotAxis::of_run, so a diverged run shows how far it got),
+// or the span of the traces given.
 //
 // Panels, on a shared time axis: position and r_p (position mode), velocity (and r_v in
 // velocity mode), force (u solid, u_delayed + F_comp dashed: what the actuator applies),
@@ -16,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "report/decimate.h"
 #include "report/metrics.h"
 #include "report/trace.h"
 
@@ -53,8 +59,49 @@ struct PlotLayout {
 };
 const std::vector<std::string>& case_colours();
 
-// The gnuplot commands (after the terminal) drawing the traces, one per case, in a figure
-// of layout's size. Every trace holds at least one row.
+// The time span a figure shows, s; an empty span is widened to one second.
+struct PlotAxis {
+  double t0 = 0, t1 = 1;
+  static PlotAxis spanning(double t0, double t1);
+  static PlotAxis of_run(long ticks, double dt);  // rows 0 .. ticks - 1 at dt s
+};
+
+// One case's curves, per panel, decimated as its rows arrive.
+class PlotRecorder : public TraceSink {
+ public:
+  // name: legend prefix ("" for a single run); estimate: an observer or fixed
+  // compensation ran, so F_hat is drawn
+  PlotRecorder(std::string name, bool estimate, TrackedSignal tracked, PlotAxis axis,
+               const PlotLayout& layout = {});
+  void add(const TraceRow& row, double breakaway) override;
+
+  const std::string& name() const { return name_; }
+  bool estimate() const { return estimate_; }
+  TrackedSignal tracked() const { return tracked_; }
+  const PlotAxis& axis() const { return axis_; }
+  // panel's drawn series, in order, and its reference (empty when it has none)
+  const std::vector<ColumnBuilder>& series(size_t panel) const { return series_[panel]; }
+  const std::vector<Column>& reference(size_t panel) const;
+
+ private:
+  std::string name_;
+  bool estimate_;
+  TrackedSignal tracked_;
+  PlotAxis axis_;
+  std::vector<std::vector<ColumnBuilder>> series_;  // per panel
+  std::vector<ColumnBuilder> references_;           // per panel (unused without a reference)
+};
+
+// The gnuplot commands (after the terminal) drawing the recorded cases, all of one
+// tracked signal and axis, in a figure of layout's size (the recorders' layout).
+std::string recorded_plot_script(const std::vector<const PlotRecorder*>& cases,
+                                 const std::string& title, const PlotLayout& layout = {});
+// Writes png atomically; throws std::runtime_error when gnuplot fails.
+void plot_recorded(const std::vector<const PlotRecorder*>& cases, const std::string& title,
+                   const std::filesystem::path& png, const PlotLayout& layout = {});
+
+// The same for traces, one per case, on the span of all of them (recorded and drawn as
+// above). Every trace holds at least one row.
 std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
                         const std::string& title, TrackedSignal tracked,
                         const PlotLayout& layout = {});

@@ -34,24 +34,60 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
-void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
-  util::AtomicFile file(path);
-  std::string text;
+void append_trace_header(std::string& text) {
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
     if (i) text += ',';
     text += kTraceColumns[i];
   }
   text += '\n';
-  const auto fields = row_fields();
-  for (const TraceRow& row : trace.rows) {
-    for (size_t i = 0; i < fields.size(); ++i) {
-      if (i) text += ',';
-      util::append_shortest_decimal(text, row.*fields[i]);
-    }
-    text += '\n';
+}
+
+void append_trace_row(std::string& text, const TraceRow& row) {
+  static const auto fields = row_fields();
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) text += ',';
+    util::append_shortest_decimal(text, row.*fields[i]);
   }
-  file.stream() << text;
-  file.commit();
+  text += '\n';
+}
+
+namespace {
+constexpr size_t kWriteChunk = 1 << 16;  // bytes of text handed to the stream at once
+}  // namespace
+
+TraceWriter::TraceWriter(const std::filesystem::path& path, long every)
+    : file_(path), every_(every) {
+  if (every < 1)
+    throw std::invalid_argument(path.string() + ": a trace keeps every N-th row for N >= 1");
+  append_trace_header(text_);
+}
+
+void TraceWriter::add(const TraceRow& row, double) {
+  last_held_ = rows_ % every_ != 0;
+  if (last_held_)
+    last_ = row;
+  else
+    append_trace_row(text_, row);
+  ++rows_;
+  if (text_.size() >= kWriteChunk) flush_text();
+}
+
+void TraceWriter::flush_text() {
+  file_.stream() << text_;
+  text_.clear();
+}
+
+void TraceWriter::commit() {
+  if (last_held_) append_trace_row(text_, last_);
+  last_held_ = false;
+  flush_text();
+  file_.commit();
+}
+
+void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
+  TraceWriter writer(path);
+  for (const TraceRow& row : trace.rows) writer.add(row, 0.0);
+  writer.commit();
 }
 
 Trace read_trace_csv(const std::filesystem::path& path) {

@@ -3,12 +3,19 @@
 // Row k holds the state measured at t_k and the forces that act over [t_k, t_k + dt),
 // for k = 0 .. duration/dt - 1.
 // The CSV form has a header row with the column names below, in this order.
+//
+//   simulation → TraceSink::add(row, break-away) per tick → TraceWriter (trace.csv, every
+//   N-th row), metrics, plot columns: no sink holds the whole run, so memory does not
+//   grow with its length.
 #pragma once
 
 #include <array>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include "util/atomic_file.h"
 
 namespace sliderlab::report {
 
@@ -35,7 +42,54 @@ struct Trace {
   std::vector<TraceRow> rows;
 };
 
-// Shortest round-trip decimal form, so a trace re-read gives the same doubles.
+// Receives a run's rows as they are made, each with the rig friction's break-away force
+// at the row's t (N; 0 without friction).
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void add(const TraceRow& row, double breakaway) = 0;
+};
+
+// Hands every row to each of several sinks, in order (null entries are skipped).
+class TraceSinks : public TraceSink {
+ public:
+  explicit TraceSinks(std::vector<TraceSink*> sinks) : sinks_(std::move(sinks)) {}
+  void add(const TraceRow& row, double breakaway) override {
+    for (TraceSink* sink : sinks_)
+      if (sink) sink->add(row, breakaway);
+  }
+
+ private:
+  std::vector<TraceSink*> sinks_;
+};
+
+// The CSV header line and one row's line, each with its '\n': the one place a trace's
+// text is formatted. Cells are in the shortest round-trip decimal form, so a trace
+// re-read gives the same doubles.
+void append_trace_header(std::string& text);
+void append_trace_row(std::string& text, const TraceRow& row);
+
+// Streams trace.csv to a temporary beside path as rows arrive; commit() renames it into
+// place. Without commit() (an error, an interrupt) the temporary is removed: a partial
+// trace never sits under the final name. every > 1 keeps rows 0, N, 2N, ... and the last
+// row, so the file still spans the run.
+class TraceWriter : public TraceSink {
+ public:
+  explicit TraceWriter(const std::filesystem::path& path, long every = 1);
+  void add(const TraceRow& row, double breakaway) override;
+  // writes the held last row, flushes and renames; throws std::runtime_error on failure
+  void commit();
+
+ private:
+  void flush_text();
+  util::AtomicFile file_;
+  long every_;
+  long rows_ = 0;
+  std::string text_;  // formatted rows not yet handed to the stream
+  TraceRow last_{};   // the latest row not written (every > 1)
+  bool last_held_ = false;
+};
+
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path);
 // Throws std::runtime_error("PATH:LINE: what") on a missing file, a missing column,
 // a non-numeric or non-finite cell, or times that do not increase.

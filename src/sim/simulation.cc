@@ -15,12 +15,22 @@ Simulation::Simulation(SimulationSetup setup)
   if (!setup_.controller) throw std::invalid_argument("simulation: a controller is required");
   friction_ = setup_.friction.get();
   rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction));
-  ticks_total_ = std::lround(setup_.duration / setup_.rig.dt);
+  ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
   if (setup_.observer) setup_.observer->reset(rig_->velocity());
 }
 
-bool Simulation::tick(report::Trace& trace) {
+long Simulation::planned_ticks(double duration, double dt) {
+  return std::lround(duration / dt);
+}
+
+double Simulation::final_reference(report::TrackedSignal tracked) const {
+  const double t = static_cast<double>(ticks_total_ - 1) * setup_.rig.dt;
+  return tracked == report::TrackedSignal::position ? setup_.position_reference(t)
+                                                    : setup_.velocity_reference(t);
+}
+
+bool Simulation::tick(report::TraceSink& sink) {
   const double dt = setup_.rig.dt;
   const double t = static_cast<double>(tick_) * dt;
   report::TraceRow row;
@@ -51,8 +61,7 @@ bool Simulation::tick(report::Trace& trace) {
   row.F = rig_->last_friction();
   last_u_ = row.u;
   last_u_delayed_ = row.u_delayed;
-  trace.rows.push_back(row);
-  breakaway_.push_back(friction_ ? friction_->breakaway(t) : 0.0);
+  sink.add(row, friction_ ? friction_->breakaway(t) : 0.0);
   ++tick_;
 
   const double p = rig_->position();
@@ -78,26 +87,60 @@ bool Simulation::tick(report::Trace& trace) {
 
 report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
                         double reference_delay) {
-  report::Metrics m = report::compute_metrics(run.trace, tracked, reference_delay, run.breakaway);
+  const auto& rows = run.trace.rows;
+  report::MetricsPlan plan{tracked, reference_delay, static_cast<long>(rows.size())};
+  if (!rows.empty())
+    plan.final_reference =
+        tracked == report::TrackedSignal::position ? rows.back().r_p : rows.back().r_v;
+  report::MetricsAccumulator accumulator(plan);
+  accumulator.use_stall(run.stall);
+  for (const report::TraceRow& row : rows) accumulator.add(row, 0.0);
+  report::Metrics m = *accumulator.finish();
   m.diverged = run.diverged;
   m.divergence = run.divergence;
   return m;
 }
 
+namespace {
+
+// keeps every row and watches the break-away
+class Collector : public report::TraceSink {
+ public:
+  explicit Collector(RunResult& result) : result_(result) {}
+  void add(const report::TraceRow& row, double breakaway) override {
+    result_.trace.rows.push_back(row);
+    result_.stall.add(row, breakaway);
+  }
+
+ private:
+  RunResult& result_;
+};
+
+}  // namespace
+
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
-  breakaway_.reserve(static_cast<size_t>(ticks_total_) + 1);
+  Collector collector(result);
+  RunEnd end = std::move(*this).run(collector);
+  result.diverged = end.diverged;
+  result.divergence = std::move(end.divergence);
+  return result;
+}
+
+RunEnd Simulation::run(report::TraceSink& sink) && {
+  RunEnd end;
   while (tick_ < ticks_total_) {
     util::throw_if_interrupted();
-    if (!tick(result.trace)) {
-      result.diverged = true;
-      result.divergence = divergence_;
+    const bool within_bounds = tick(sink);
+    ++end.rows;
+    if (!within_bounds) {
+      end.diverged = true;
+      end.divergence = divergence_;
       break;
     }
   }
-  result.breakaway = std::move(breakaway_);
-  return result;
+  return end;
 }
 
 }  // namespace sliderlab::sim

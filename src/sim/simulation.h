@@ -5,6 +5,10 @@
 // the compensation F_hat (through the delay with the command, or straight at the
 // actuator); the disturbance d(t_k) acts undelayed; the rig ticks with friction from
 // its hook. Plant: M v' = u(t-Td) + F_hat(t-Td) - F(v) + d(t).
+//
+// Each tick's row goes to a report::TraceSink with the friction's break-away at its t
+// (trace writer, metrics, plot columns: see sim/measured_run.h), so a run holds no more
+// than its state whatever its length; run() without a sink collects the rows in memory.
 #pragma once
 
 #include <array>
@@ -58,11 +62,19 @@ struct SimulationSetup {
   double max_velocity = 1e3;  // m/s
 };
 
+// How a streamed run ended.
+struct RunEnd {
+  bool diverged = false;
+  std::string divergence;  // what left its bound, and when
+  long rows = 0;           // rows given to the sink
+};
+
+// A run held in memory (tests, small tools): every row, and the stall verdict's running part.
 struct RunResult {
   report::Trace trace;
   bool diverged = false;
-  std::string divergence;         // what left its bound, and when
-  std::vector<double> breakaway;  // the rig friction's break-away force at each row's t, N
+  std::string divergence;    // what left its bound, and when
+  report::StallWatch stall;  // from the rig friction's break-away at each row's t
 };
 
 // The run's tracking metrics, with its divergence; reference_delay is the plant's Td.
@@ -75,15 +87,21 @@ class Simulation {
   // The whole run, once: a simulation is used up by it (call on an rvalue,
   // `Simulation(setup).run()`), so no run can start from a finished state.
   RunResult run() &&;
+  // The same run, each row handed to sink as it is made.
+  RunEnd run(report::TraceSink& sink) &&;
   // one tick; returns false once diverged (the row of the failing tick is recorded)
-  bool tick(report::Trace& trace);
+  bool tick(report::TraceSink& sink);
   long ticks_total() const { return ticks_total_; }
+  double dt() const { return setup_.rig.dt; }  // s
+  // the tracked reference at the last planned row's t (what a full run's last row holds)
+  double final_reference(report::TrackedSignal tracked) const;
+  // rows of a run of duration s at step dt s
+  static long planned_ticks(double duration, double dt);
 
  private:
   SimulationSetup setup_;
   std::unique_ptr<Rig> rig_;
   const friction::FrictionModel* friction_ = nullptr;  // owned by rig_
-  std::vector<double> breakaway_;                      // per recorded row, N
   control::DelayLine command_line_;
   control::DelayLine compensation_line_;
   long tick_ = 0;

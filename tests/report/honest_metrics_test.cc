@@ -92,9 +92,9 @@ TEST(HonestMetrics, BreakawayIsEachRigsStatedLevel) {
                             ".ini\nduration = 0.01\ndt = 0.001\n[controller]\ntype = open_loop\n"
                             "[observer]\nenabled = false\n";
     const sim::RunResult run = testing::run(testing::load_scenario(ini));
-    ASSERT_EQ(run.breakaway.size(), run.trace.rows.size()) << rig;
-    EXPECT_EQ(run.breakaway.front(), level) << rig;
-    EXPECT_TRUE(testing::position_metrics(run).stalled) << rig;  // nothing pushes
+    const report::Metrics m = testing::position_metrics(run);
+    EXPECT_EQ(m.breakaway_force, level) << rig;  // constant levels: the largest is the level
+    EXPECT_TRUE(m.stalled) << rig;               // nothing pushes
   }
 }
 
