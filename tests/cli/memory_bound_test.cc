@@ -29,7 +29,8 @@ class MemoryBound : public testing::CommandTest {
  protected:
   // peak RSS, kB, of `sliderlab run` for duration s; the run must succeed
   long peak_kb(double duration, long trace_every) {
-    const fs::path out = dir_ / ("run_" + std::to_string(duration) + "_" + std::to_string(trace_every));
+    const fs::path out =
+        dir_ / ("run_" + std::to_string(duration) + "_" + std::to_string(trace_every));
     std::vector<std::string> args = {SLIDERLAB_BINARY,
                                      "run",
                                      SLIDERLAB_SOURCE_DIR + "/scenarios/thesis/4_1_step.ini",

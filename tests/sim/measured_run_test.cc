@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "report/plot.h"
+#include "scenario/cases.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
 
@@ -156,6 +157,34 @@ TEST_F(Routes, AnUncommittedTraceLeavesNoFile) {
     writer.add({}, 0.0);
   }  // an error or an interrupt unwinds past the writer
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST(Overlay, RecordedCasesGiveTheFigureOfTheirTraces) {
+  // compare's figure: each case keeps only its columns, on the span of them all
+  std::vector<report::Trace> traces;
+  std::vector<report::PlotCase> cases;
+  std::vector<report::PlotRecorder> recorders;
+  const fs::path file = fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis/4_1_step.ini";
+  traces.reserve(scenario::default_case_names().size());
+  for (const std::string& name : scenario::default_case_names()) {
+    const scenario::Scenario s =
+        scenario::load(file, scenario::with_case({}, *scenario::find_case(name)));
+    traces.push_back(testing::run(s).trace);
+    cases.push_back({name, "", s.observer_enabled, &traces.back()});
+    recorders.emplace_back(
+        name, s.observer_enabled, report::TrackedSignal::position,
+        report::PlotAxis::of_run(sim::Simulation::planned_ticks(s.duration, s.dt), s.dt));
+    const sim::SetupBuilder build = [&s] { return scenario::build_simulation(s); };
+    sim::simulate_measured(build, report::TrackedSignal::position, s.delay, &recorders.back());
+  }
+  std::vector<const report::Trace*> trace_pointers;
+  for (const report::Trace& t : traces) trace_pointers.push_back(&t);
+  std::vector<const report::PlotRecorder*> recorded;
+  for (const report::PlotRecorder& r : recorders) recorded.push_back(&r);
+  ASSERT_EQ(recorded.size(), 3u);
+  EXPECT_TRUE(
+      report::recorded_plot_script(recorded, "4_1_step") ==
+      report::plot_script(cases, trace_pointers, "4_1_step", report::TrackedSignal::position));
 }
 
 TEST(MetricsAccumulator, RowsThatMissThePlanGiveNoMetrics) {
