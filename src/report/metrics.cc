@@ -108,7 +108,9 @@ std::optional<double> dominant_frequency(std::vector<double> x, double dt) {
   size_t padded = 1;
   while (padded < n) padded *= 2;
   x.resize(padded, 0.0);
+  // bins 0 .. padded / 2 only: the same values as the full spectrum's, in half the memory
   Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   std::vector<std::complex<double>> spectrum;
   fft.fwd(spectrum, x);
   const size_t half = padded / 2;
@@ -189,7 +191,10 @@ void MetricsAccumulator::start_tail(double dt) {
     lag_ = lag_rows < static_cast<double>(plan_.rows) ? std::lround(lag_rows) : plan_.rows;
   }
   if (lag_ > 0 && lag_ < plan_.rows) recent_references_.assign(static_cast<size_t>(lag_), 0.0);
-  tail_error_.reserve(static_cast<size_t>(std::max(plan_.rows / 10 + 2, 0L)));
+  // room for the tail and the frequency's zero padding, so neither copies the samples
+  size_t padded = 1;
+  while (padded < static_cast<size_t>(std::max(plan_.rows / 10 + 2, 0L))) padded *= 2;
+  tail_error_.reserve(padded);
 }
 
 // the tail's sums, ranges and samples; rows arrive here in order, each once

@@ -40,7 +40,9 @@
 // count, which keeps only its error samples (for the frequency) and the references of the
 // last Td (for the delayed error). The final reference, needed from the first row on for
 // the settling band and the overshoot, is planned too (the reference signal at the last
-// row's t). compute_metrics feeds a whole trace through the same accumulator.
+// row's t). A run that stops early (diverged) misses its plan, and finish() says so: it is
+// measured again against the rows it gave (sim/measured_run.h). compute_metrics feeds a
+// whole trace, whose plan it knows, through the same accumulator.
 #pragma once
 
 #include <algorithm>
