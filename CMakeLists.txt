@@ -63,12 +63,18 @@ target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings
                       PUBLIC sliderlab_scenario sliderlab_report)
 if(TARGET sliderlab_render)
-  target_link_libraries(sliderlab_cli PUBLIC sliderlab_render)
+  # only the checks: the drawing runs in sliderlab-render, started beside sliderlab
+  target_link_libraries(sliderlab_cli PUBLIC sliderlab_render_check)
   target_compile_definitions(sliderlab_cli PUBLIC SLIDERLAB_HAVE_RENDER=1)
 endif()
 add_executable(sliderlab src/cli/main.cc)
 target_link_libraries(sliderlab PRIVATE sliderlab_warnings sliderlab_cli)
 target_compile_definitions(sliderlab PRIVATE SLIDERLAB_VERSION="${PROJECT_VERSION}")
+install(TARGETS sliderlab RUNTIME DESTINATION bin)
+if(TARGET sliderlab-render)
+  add_dependencies(sliderlab sliderlab-render)  # a built sliderlab can always render
+  install(TARGETS sliderlab-render RUNTIME DESTINATION bin)
+endif()
 
 if(SLIDERLAB_TESTS)
   enable_testing()

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 #include <thread>
 
@@ -16,35 +15,16 @@
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
 #include "render/image.h"
+#include "render/render_check.h"
 #include "util/atomic_file.h"
+#include "util/interrupt.h"
 
 namespace sliderlab::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kVideoName = "video.mp4";
 constexpr const char* kCaseOrder[] = {"no_friction", "uncompensated", "compensated"};
-
-bool is_render_output(const fs::path& entry) {
-  static const std::regex frame_name(R"(frame_\d{6}\.png)");
-  const std::string name = entry.filename().string();
-  return fs::is_regular_file(entry) && (name == kVideoName || std::regex_match(name, frame_name));
-}
-
-// out_dir is replaced as a whole, so it must not hold anything but an earlier render.
-void check_out_dir(const fs::path& out_dir) {
-  if (out_dir.empty()) throw std::runtime_error("render: no output directory given");
-  std::error_code error;
-  const fs::file_status status = fs::status(out_dir, error);
-  if (!fs::exists(status)) return;
-  if (!fs::is_directory(status))
-    throw std::runtime_error(out_dir.string() + ": exists and is not a directory");
-  for (const fs::directory_entry& entry : fs::directory_iterator(out_dir))
-    if (!is_render_output(entry.path()))
-      throw std::runtime_error(out_dir.string() + ": holds " + entry.path().filename().string() +
-                               ", which a render did not write; choose another output directory");
-}
 
 // A directory next to the output, renamed onto it on commit and removed otherwise.
 class StagingDir {
@@ -160,16 +140,6 @@ int png_thread_count() {
 
 }  // namespace
 
-void validate_render(const std::vector<Lane>& lanes, const RenderOptions& options) {
-  make_timeline(lanes, options);
-  const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster",  "fast",
-                                            "medium",    "slow",      "slower",   "veryslow"};
-  if (options.video &&
-      std::find(presets.begin(), presets.end(), options.video_preset) == presets.end())
-    throw std::runtime_error("render: unknown x264 preset '" + options.video_preset + "'");
-  if (options.png || options.video) check_out_dir(options.out_dir);
-}
-
 RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& options) {
   validate_render(lanes, options);
   RenderResult result;
@@ -183,8 +153,10 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
     // nothing to write: render only (used to time the renderer)
     FrameRenderer renderer(lanes, options);
     Image image;
-    for (int frame = 0; frame < renderer.timeline().frames; ++frame)
+    for (int frame = 0; frame < renderer.timeline().frames; ++frame) {
+      util::throw_if_interrupted();
       renderer.render_frame(frame, image);
+    }
     result.frames = renderer.timeline().frames;
     return result;
   }
@@ -201,6 +173,7 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
     FramePipeline pipeline(options.png ? staging.path() : fs::path(), video.get(),
                            png_thread_count());
     for (int frame = 0; frame < frames; ++frame) {
+      util::throw_if_interrupted();  // a stop request ends the render here, leaving nothing
       Image& image = pipeline.next_buffer();
       renderer.render_frame(frame, image);
       pipeline.submit();

@@ -1,122 +1,179 @@
 #include "cli/render_command.h"
 
-#ifdef SLIDERLAB_HAVE_RENDER
+#include <poll.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 #include "cli/command_line.h"
-#include "cli/exit_codes.h"
-#include "render/render.h"
+#include "util/child_process.h"
+#include "util/decimal.h"
+#include "util/interrupt.h"
 
 namespace sliderlab::cli {
-namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* kUsage =
-    "usage: sliderlab render DIR [DIR ...] [options]\n"
-    "Renders runs to DIR/render/frame_000000.png ... and video.mp4, one lane per DIR.\n"
-    "Each DIR holds a trace.csv, or is a compare output (its cases become the lanes) or a\n"
-    "sweep output written with --traces (its points become the lanes).\n"
-    "With --at T it writes the one frame at T s instead, to DIR/frame_at_T.png (T to the\n"
-    "millisecond) or to --out (a .png file, or a folder to put frame_at_T.png in).\n";
+constexpr const char* kRenderExecutable = "sliderlab-render";
+constexpr const char* kLanesPrefix = "sliderlab lanes: ";
 
-po::options_description render_options() {
-  const render::RenderOptions defaults;
-  po::options_description options("options");
-  options.add_options()                                                                     //
-      ("out", po::value<std::string>(), "output directory (default: first DIR/render)")     //
-      ("width", po::value<int>()->default_value(defaults.width), "frame width, px")         //
-      ("height", po::value<int>()->default_value(defaults.height), "frame height, px")      //
-      ("fps", po::value<double>()->default_value(defaults.fps), "video frames per second")  //
-      ("speed", po::value<double>()->default_value(defaults.speed),
-       "sim seconds per video second (<1 slow motion, >1 time lapse)")  //
-      ("start", po::value<double>()->default_value(defaults.start),
-       "first frame's time, s")  //
-      ("end", po::value<double>()->default_value(defaults.end),
-       "last frame's time, s (<0: end of the longest trace)")                          //
-      ("no-png", po::bool_switch(), "write no PNG sequence")                           //
-      ("no-video", po::bool_switch(), "write no mp4")                                  //
-      ("at", po::value<double>(), "write only the frame at this time, s, as one PNG")  //
-      ("help,h", "show this help");
+bool has_ended(pid_t pid) {
+  siginfo_t info{};
+  return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+         info.si_pid == pid;
+}
+
+// Waits for the child's end, passing a stop request we receive on to it once; returns its
+// exit status (128 + signal when a signal ended it).
+int wait_passing_on_stops(util::ChildProcess& child) {
+  // a pidfd wakes the poll as the child ends; without one (old kernels) the timeout does
+  const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, child.pid(), 0));
+  bool passed_on = false;
+  while (!has_ended(child.pid())) {
+    if (!passed_on && util::interrupt_signal() != 0) {
+      ::kill(child.pid(), util::interrupt_signal());
+      passed_on = true;
+    }
+    pollfd ended{pidfd, POLLIN, 0};
+    ::poll(&ended, 1, 100);  // a signal cuts it short: poll is never restarted
+  }
+  if (pidfd >= 0) ::close(pidfd);
+  return child.wait();
+}
+
+util::ChildOptions own_group(util::ChildOptions options = {}) {
+  options.own_process_group = true;
   return options;
 }
 
-// Where --at T writes its PNG: --out as a file (.png) or a folder, else beside the first
-// DIR's trace.
-fs::path snapshot_path(const std::string& out, const std::string& first, double t) {
-  char name[64];
-  std::snprintf(name, sizeof name, "frame_at_%.3f.png", t);
-  if (!out.empty() && fs::path(out).extension() == ".png") return out;
-  if (!out.empty()) {
-    fs::create_directories(out);
-    return fs::path(out) / name;
-  }
-  const fs::path dir = fs::is_regular_file(first) ? fs::path(first).parent_path() : fs::path(first);
-  return (dir.empty() ? fs::path(".") : dir) / name;
+// What we printed must come out before anything the child prints.
+void flush_ours() {
+  std::cout.flush();
+  std::fflush(stdout);
 }
 
-int render_snapshot_main(const po::variables_map& vm, const std::vector<render::Lane>& lanes,
-                         const render::RenderOptions& options, const std::string& out,
-                         const std::string& first) {
-  for (const char* unused : {"fps", "speed", "no-png", "no-video"})
-    if (!vm[unused].defaulted())
-      throw UsageError(std::string("--at writes one PNG; --") + unused + " does not apply to it");
-  const double t = vm["at"].as<double>();
-  fs::path png;
-  try {
-    render::validate_snapshot(lanes, options, t);
-    png = snapshot_path(out, first, t);
-  } catch (const std::exception& e) {
-    throw UsageError(e.what());  // a time outside the traces, a bad size: bad input
+// A file for the child's stderr, removed with this.
+class ScratchFile {
+ public:
+  ScratchFile() {
+    std::string name = (fs::temp_directory_path() / "sliderlab-render-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) throw std::runtime_error(name + ": cannot create a temporary file");
+    ::close(fd);
+    path_ = name;
   }
-  render::render_snapshot(lanes, options, t, png);
-  std::cout << "rendered the frame at " << t << " s of " << lanes.size() << " lane"
-            << (lanes.size() == 1 ? "" : "s") << " to " << png.string() << "\n";
-  return kExitOk;
+  ~ScratchFile() {
+    std::error_code ignored;
+    fs::remove(path_, ignored);
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The one-line message of the child's guarded entry, without its prefix; else all it said.
+std::string child_message(const std::string& err) {
+  const size_t at = err.rfind(kLanesPrefix);
+  std::string message = at == std::string::npos ? err : err.substr(at + std::strlen(kLanesPrefix));
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  return message;
+}
+
+// Rethrows the child's failure as the exception it was in the child.
+[[noreturn]] void throw_child_failure(int status, const std::string& err) {
+  const std::string message = child_message(err);
+  if (status == 128 + SIGINT || status == 128 + SIGTERM) throw util::Interrupted(status - 128);
+  if (status == 2) throw UsageError(message);
+  if (status > 128)
+    throw std::runtime_error(std::string(kRenderExecutable) + ": ended by signal " +
+                             std::to_string(status - 128) + (message.empty() ? "" : ": ") +
+                             message);
+  throw std::runtime_error(message.empty()
+                               ? std::string(kRenderExecutable) + " failed with exit status " +
+                                     std::to_string(status)
+                               : message);
+}
+
+std::string option(const char* name, const std::string& value) {
+  return std::string("--") + name + "=" + value;
+}
+
+std::string option(const char* name, double value) {
+  return option(name, util::shortest_decimal(value));
 }
 
 }  // namespace
 
-int render_main(const std::vector<std::string>& args) {
-  const po::options_description described = render_options();
-  const CommandLine line = parse_command_line(args, described, Positionals::files_only);
-  const po::variables_map& vm = line.options;
-  if (vm.count("help")) {
-    std::cout << kUsage << described;
-    return kExitOk;
-  }
-  if (line.files.empty()) throw UsageError("no run directory given (see --help)");
-  render::RenderOptions options;
-  options.width = vm["width"].as<int>();
-  options.height = vm["height"].as<int>();
-  options.fps = vm["fps"].as<double>();
-  options.speed = vm["speed"].as<double>();
-  options.start = vm["start"].as<double>();
-  options.end = vm["end"].as<double>();
-  options.png = !vm["no-png"].as<bool>();
-  options.video = !vm["no-video"].as<bool>();
-  const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
-  options.out_dir = out.empty() ? fs::path(line.files.front()) / "render" : fs::path(out);
+fs::path render_executable() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path beside = (error ? fs::path(".") : self.parent_path()) / kRenderExecutable;
+  if (!util::find_program(beside.string()))
+    throw std::runtime_error(beside.string() +
+                             ": not found; rendering needs the sliderlab-render executable "
+                             "beside sliderlab");
+  return beside;
+}
 
-  std::vector<render::Lane> lanes;
-  try {
-    lanes = render::load_lanes(std::vector<fs::path>(line.files.begin(), line.files.end()));
-    if (!vm.count("at")) render::validate_render(lanes, options);
-  } catch (const std::exception& e) {
-    // a missing or malformed trace, an option the render refuses: bad input
-    throw UsageError(e.what());
+int render_main(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {render_executable().string(), "render"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  flush_ours();
+  util::ChildProcess child(argv, own_group());
+  return wait_passing_on_stops(child);
+}
+
+void render_lane_folders(const std::vector<RenderLaneFolder>& lanes,
+                         const render::RenderOptions& options, bool quiet) {
+  std::vector<std::string> argv = {render_executable().string(),
+                                   "lanes",
+                                   option("out", options.out_dir.string()),
+                                   option("width", std::to_string(options.width)),
+                                   option("height", std::to_string(options.height)),
+                                   option("fps", options.fps),
+                                   option("speed", options.speed),
+                                   option("start", options.start),
+                                   option("end", options.end),
+                                   option("preset", options.video_preset)};
+  if (!options.png) argv.push_back("--no-png");
+  if (!options.video) argv.push_back("--no-video");
+  if (quiet) argv.push_back("--quiet");
+  for (const RenderLaneFolder& lane : lanes) {
+    argv.push_back(option("lane", lane.label));
+    argv.push_back(option("dir", lane.dir.string()));
   }
-  if (vm.count("at")) return render_snapshot_main(vm, lanes, options, out, line.files.front());
-  const render::RenderResult result = render::render_lanes(lanes, options);
-  if (result.ffmpeg_missing)
-    std::cerr << "sliderlab render: ffmpeg is not on PATH; no video written\n";
-  std::cout << "rendered " << result.frames << " frames of " << lanes.size() << " lane"
-            << (lanes.size() == 1 ? "" : "s") << " to " << result.out_dir.string() << "\n";
-  if (!result.video.empty()) std::cout << "video: " << result.video.string() << "\n";
-  return kExitOk;
+  const ScratchFile err;
+  util::ChildOptions child_options;
+  child_options.stderr_path = err.path();
+  flush_ours();
+  int status = 0;
+  {
+    util::ChildProcess child(argv, own_group(child_options));
+    status = wait_passing_on_stops(child);
+  }
+  const std::string said = read_all(err.path());
+  if (status != 0) throw_child_failure(status, said);
+  std::cerr << said;  // a warning of a render that went well
 }
 
 }  // namespace sliderlab::cli
-#endif

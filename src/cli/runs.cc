@@ -5,6 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/render_command.h"
 #include "report/comparison.h"
 #include "report/plot.h"
 #include "scenario/describe.h"
@@ -127,6 +128,8 @@ fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
     }
   }
 #endif
+  // gnuplot starts while the runs simulate (its start-up is longer than a 4.1 run)
+  if (options.plot && command.shows_runs) report::start_gnuplot_early();
   return out;
 }
 
@@ -202,13 +205,13 @@ std::string write_table(const fs::path& out, const std::string& stem,
 void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
   if (!options.render) return;
 #ifdef SLIDERLAB_HAVE_RENDER
-  std::vector<render::Lane> lanes;
+  // the folders write_run filled: OUT for an unnamed run, OUT/<name> for each case
+  const fs::path out = options.render_options.out_dir.parent_path();
+  std::vector<RenderLaneFolder> lanes;
   for (const Run& run : runs)
-    lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.result.trace});
-  const render::RenderResult result = render::render_lanes(lanes, options.render_options);
-  if (!options.quiet)
-    std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",
-                result.video.string().c_str());
+    lanes.push_back(
+        {run.name.empty() ? run.scenario.name : run.name, run.name.empty() ? out : out / run.name});
+  render_lane_folders(lanes, options.render_options, options.quiet);
 #else
   (void)runs;
 #endif

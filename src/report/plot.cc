@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +29,60 @@ std::string gnuplot_quote(const std::string& text) {
   return out + "'";
 }
 
+namespace {
+
+// gnuplot's allocations from the heap, in huge pages, never handed back: a figure then
+// takes some 1 400 page faults instead of 8 000 (each costly on a virtual machine), about
+// a third of gnuplot's time
+std::string gnuplot_tunables() {
+  const char* kOurs =
+      "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967295:"
+      "glibc.malloc.trim_threshold=4294967295";
+  const char* theirs = std::getenv("GLIBC_TUNABLES");
+  return std::string("GLIBC_TUNABLES=") + (theirs && *theirs ? std::string(theirs) + ":" : "") +
+         kOurs;
+}
+
+// A first tiny figure to nowhere loads cairo, pango and the font while nothing waits for
+// it; `reset` then leaves no trace of it in the figure that follows.
+constexpr const char* kWarmUp =
+    "set terminal pngcairo noenhanced size 64,64 font 'DejaVu Sans,10'\n"
+    "set output '/dev/null'\nplot 0 title 't'\nset output\nreset\n";
+
+// gnuplot reading commands from its stdin, warmed up
+std::unique_ptr<util::ChildProcess> start_gnuplot() {
+  auto gnuplot = std::make_unique<util::ChildProcess>(
+      std::vector<std::string>{"gnuplot"}, util::ChildOptions{.stdout_path = "/dev/null",
+                                                              .stderr_path = "/dev/null",
+                                                              .environment = {gnuplot_tunables()}});
+  gnuplot->write(kWarmUp, std::strlen(kWarmUp));
+  return gnuplot;
+}
+
+// the gnuplot start_gnuplot_early started, until a figure takes it
+std::mutex spare_mutex;
+std::unique_ptr<util::ChildProcess> spare_gnuplot;
+
+std::unique_ptr<util::ChildProcess> take_gnuplot() {
+  {
+    const std::lock_guard<std::mutex> lock(spare_mutex);
+    if (spare_gnuplot) return std::move(spare_gnuplot);
+  }
+  return start_gnuplot();
+}
+
+}  // namespace
+
+void start_gnuplot_early() {
+  const std::lock_guard<std::mutex> lock(spare_mutex);
+  if (spare_gnuplot || !plotting_available()) return;
+  try {
+    spare_gnuplot = start_gnuplot();
+  } catch (const std::runtime_error&) {
+    // the figure starts its own and reports what stops it
+  }
+}
+
 void gnuplot_png(const std::filesystem::path& png, int width, int height,
                  const std::string& commands) {
   // gnuplot writes the temporary itself; it becomes png only once gnuplot has succeeded
@@ -34,16 +92,18 @@ void gnuplot_png(const std::filesystem::path& png, int width, int height,
     << " font 'DejaVu Sans,10'\nset output " << gnuplot_quote(staged.temporary().string()) << "\n"
     << commands;
   // gnuplot reads a script from a pipe one byte per system call (0.55 s for the 290 kB of
-  // a 4.1 figure) but a file buffered (0.05 s): hand it a file, removed afterwards
+  // a 4.1 figure) but a file buffered (0.05 s): hand it a file, removed afterwards, by a
+  // one-line `load` on the pipe
   util::StagedPath script(png.string() + ".gp");
   {
     std::ofstream out(script.temporary());
     out << g.str();
     if (!out.flush()) throw std::runtime_error(png.string() + ": cannot write the gnuplot script");
   }
-  util::ChildProcess gnuplot({"gnuplot", script.temporary().string()},
-                             {.stdout_path = "/dev/null", .stderr_path = "/dev/null"});
-  const int status = gnuplot.wait();
+  const std::unique_ptr<util::ChildProcess> gnuplot = take_gnuplot();
+  const std::string load = "load " + gnuplot_quote(script.temporary().string()) + "\n";
+  gnuplot->write(load.data(), load.size());  // a gnuplot that died early fails its wait
+  const int status = gnuplot->wait();
   if (status != 0)
     throw std::runtime_error(png.string() + ": gnuplot failed (exit " + std::to_string(status) +
                              ")");

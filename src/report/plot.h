@@ -32,6 +32,11 @@ bool plotting_available();  // gnuplot on PATH
 
 // A string as a gnuplot single-quoted literal ('' stands for ').
 std::string gnuplot_quote(const std::string& text);
+// Starts gnuplot now, so that its start-up (some 80 shared libraries, then cairo and the
+// font: about 70 ms) overlaps the simulation; the next gnuplot_png hands its figure to it.
+// Does nothing without gnuplot on PATH or with one already waiting; one never used is
+// stopped at exit.
+void start_gnuplot_early();
 // Runs gnuplot on `commands` after a pngcairo terminal of width x height px that writes
 // png under a temporary name; renames it into place, or removes it and throws
 // std::runtime_error when gnuplot fails.

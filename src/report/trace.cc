@@ -1,14 +1,15 @@
 #include "report/trace.h"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "util/atomic_file.h"
-#include "util/decimal.h"
 
 namespace sliderlab::report {
 namespace {
@@ -36,22 +37,51 @@ std::vector<std::string_view> split(std::string_view line) {
 
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
   util::AtomicFile file(path);
-  std::string text;
+  std::string header;
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
-    if (i) text += ',';
-    text += kTraceColumns[i];
+    if (i) header += ',';
+    header += kTraceColumns[i];
   }
-  text += '\n';
-  const auto fields = row_fields();
+  header += '\n';
+  file.stream() << header;
+  // rows go out in chunks of a buffer that is reused, not one string the size of the file
+  // (growing it costs more in copies and page faults than the formatting)
+  std::vector<char> chunk(kTraceChunkBytes + kTraceRowMaxBytes);
+  char* const begin = chunk.data();
+  char* end = begin;
+  TraceRowFormatter formatter;
   for (const TraceRow& row : trace.rows) {
-    for (size_t i = 0; i < fields.size(); ++i) {
-      if (i) text += ',';
-      util::append_shortest_decimal(text, row.*fields[i]);
+    end = formatter.append(end, row);
+    if (end - begin >= static_cast<std::ptrdiff_t>(kTraceChunkBytes)) {
+      file.stream().write(begin, end - begin);
+      end = begin;
     }
-    text += '\n';
   }
-  file.stream() << text;
+  file.stream().write(begin, end - begin);
   file.commit();
+}
+
+char* TraceRowFormatter::append(char* out, const TraceRow& row) {
+  const auto fields = row_fields();
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) *out++ = ',';
+    const double value = row.*fields[i];
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
+    Cell& last = last_[i];
+    if (last.size != 0 && last.bits == bits) {
+      // the same bits as the row above: the same shortest digits
+      std::memcpy(out, last.text.data(), last.size);
+      out += last.size;
+      continue;
+    }
+    char* const end = std::to_chars(out, out + kCellMaxBytes, value).ptr;
+    last.bits = bits;
+    last.size = static_cast<std::uint8_t>(end - out);
+    std::memcpy(last.text.data(), out, last.size);
+    out = end;
+  }
+  *out++ = '\n';
+  return out;
 }
 
 Trace read_trace_csv(const std::filesystem::path& path) {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 #include <vector>
@@ -37,6 +39,30 @@ struct Trace {
 
 // Shortest round-trip decimal form, so a trace re-read gives the same doubles.
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path);
+
+// The longest shortest form of a double ("-2.2250738585072014e-308" is 24) and of a row.
+inline constexpr std::size_t kCellMaxBytes = 32;
+inline constexpr std::size_t kTraceRowMaxBytes = kTraceColumns.size() * (kCellMaxBytes + 1);
+inline constexpr std::size_t kTraceChunkBytes = 64 * 1024;  // written to the file at a time
+
+// Rows of the CSV form, one at a time, into a caller's buffer: the cells of
+// util::shortest_decimal (std::to_chars), comma-separated, and a newline. A cell whose
+// bits equal the row above's copies that row's text instead of formatting again (a
+// constant reference, a zero disturbance, a body at rest): the same bytes, fewer
+// conversions. For a writer that streams a trace as it runs as well as for the file.
+class TraceRowFormatter {
+ public:
+  // writes at most kTraceRowMaxBytes at out; returns the end of what it wrote
+  char* append(char* out, const TraceRow& row);
+
+ private:
+  struct Cell {
+    std::uint64_t bits = 0;
+    std::uint8_t size = 0;  // 0: nothing cached yet
+    std::array<char, kCellMaxBytes> text{};
+  };
+  std::array<Cell, kTraceColumns.size()> last_{};
+};
 // Throws std::runtime_error("PATH:LINE: what") on a missing file, a missing column,
 // a non-numeric or non-finite cell, or times that do not increase.
 Trace read_trace_csv(const std::filesystem::path& path);

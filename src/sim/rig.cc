@@ -6,8 +6,22 @@
 
 namespace sliderlab::sim {
 
+namespace {
+
+// One body and nothing to collide with: Bullet's default pools (4096 contact manifolds and
+// as many collision algorithms, some 20 MB written at construction) cost more than a whole
+// run. A pool that runs out falls back to the heap, so this changes no result.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 4;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 4;
+  return info;
+}
+
+}  // namespace
+
 struct Rig::Bullet {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{small_pools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

@@ -102,7 +102,12 @@ class SpawnSetup {
     sigaddset(&sigpipe, SIGPIPE);
     posix_spawnattr_setsigmask(&attributes_, &no_signals);
     posix_spawnattr_setsigdefault(&attributes_, &sigpipe);
-    posix_spawnattr_setflags(&attributes_, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    short flags = POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF;
+    if (options.own_process_group) {
+      posix_spawnattr_setpgroup(&attributes_, 0);
+      flags |= POSIX_SPAWN_SETPGROUP;
+    }
+    posix_spawnattr_setflags(&attributes_, flags);
   }
   ~SpawnSetup() {
     posix_spawn_file_actions_destroy(&actions_);
@@ -118,6 +123,21 @@ class SpawnSetup {
   posix_spawn_file_actions_t actions_;
   posix_spawnattr_t attributes_;
 };
+
+// Ours with the options' NAME=VALUE entries added or replacing; the strings outlive the spawn.
+std::vector<char*> environment_for(const std::vector<std::string>& entries) {
+  std::vector<char*> env;
+  for (char** entry = environ; *entry; ++entry) {
+    const std::string_view ours = *entry;
+    bool replaced = false;
+    for (const std::string& e : entries)
+      replaced = replaced || ours.substr(0, ours.find('=') + 1) == e.substr(0, e.find('=') + 1);
+    if (!replaced) env.push_back(*entry);
+  }
+  for (const std::string& e : entries) env.push_back(const_cast<char*>(e.c_str()));
+  env.push_back(nullptr);
+  return env;
+}
 
 }  // namespace
 
@@ -157,8 +177,9 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOpti
   try {
     slot_ = reserve_slot();
     const SpawnSetup setup(fds[0], options);
+    std::vector<char*> env = environment_for(options.environment);
     spawn_error = ::posix_spawn(&pid_, executable->c_str(), setup.actions(), setup.attributes(),
-                                args.data(), environ);
+                                args.data(), options.environment.empty() ? environ : env.data());
   } catch (...) {
     ::close(fds[0]);
     ::close(fds[1]);

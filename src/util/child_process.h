@@ -32,6 +32,10 @@ struct ChildOptions {
   std::filesystem::path stdout_path = {};
   std::filesystem::path stderr_path = {};
   int stdin_pipe_bytes = 0;  // pipe capacity to ask for (Linux F_SETPIPE_SZ), bytes; 0: default
+  // the child leads a new process group, so a terminal's ^C reaches only us (who pass it on)
+  bool own_process_group = false;
+  // NAME=VALUE entries for the child's environment: ours, with these added or replacing
+  std::vector<std::string> environment = {};
 };
 
 class ChildProcess {

@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "cli/guarded.h"
-#include "cli/render_command.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/render.h"
+#include "render/render_entry.h"
 #include "render_test_support.h"
 
 namespace sliderlab::render {
@@ -54,7 +54,7 @@ Cli render_cli(const std::vector<std::string>& args) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   Cli cli;
-  cli.code = sliderlab::cli::run_guarded("render", sliderlab::cli::render_main, args);
+  cli.code = sliderlab::cli::run_guarded("render", render_command_main, args);
   cli.out = ::testing::internal::GetCapturedStdout();
   cli.err = ::testing::internal::GetCapturedStderr();
   return cli;

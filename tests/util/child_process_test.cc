@@ -129,6 +129,41 @@ TEST(ChildProcess, FeedsStandardInputAndRedirectsOutput) {
   fs::remove_all(dir);
 }
 
+TEST(ChildProcess, OwnProcessGroupPutsTheChildInAGroupOfItsOwn) {
+  const fs::path dir = scratch("group");
+  // the shell prints its process group id: its own pid when it leads a group, else ours
+  ChildProcess leader({"sh", "-c", "cut -d' ' -f5 /proc/$$/stat"},
+                      {.stdout_path = dir / "leader.txt", .own_process_group = true});
+  const pid_t leader_pid = leader.pid();
+  ASSERT_EQ(leader.wait(), 0);
+  ChildProcess member({"sh", "-c", "cut -d' ' -f5 /proc/$$/stat"},
+                      {.stdout_path = dir / "member.txt"});
+  ASSERT_EQ(member.wait(), 0);
+  const auto group_in = [&](const char* name) {
+    std::ifstream in(dir / name);
+    long group = -1;
+    in >> group;
+    return static_cast<pid_t>(group);
+  };
+  EXPECT_EQ(group_in("leader.txt"), leader_pid);
+  EXPECT_EQ(group_in("member.txt"), ::getpgrp());
+  fs::remove_all(dir);
+}
+
+TEST(ChildProcess, EnvironmentEntriesAreAddedOrReplaceOurs) {
+  const fs::path dir = scratch("environment");
+  const PathFor path("/usr/local/bin:/usr/bin:/bin");
+  ChildProcess child(
+      {"sh", "-c", "echo \"$SLIDERLAB_ADDED|$HOME|$PATH|$(env | grep -c ^HOME=)\""},
+      {.stdout_path = dir / "out.txt", .environment = {"SLIDERLAB_ADDED=1", "HOME=/elsewhere"}});
+  ASSERT_EQ(child.wait(), 0);
+  std::stringstream out;
+  out << std::ifstream(dir / "out.txt").rdbuf();
+  // added, replaced (one HOME left), and the rest of ours kept
+  EXPECT_EQ(out.str(), "1|/elsewhere|/usr/local/bin:/usr/bin:/bin|1\n");
+  fs::remove_all(dir);
+}
+
 TEST(ChildProcess, WritingToAnExitedChildReportsEpipeWithoutSigpipe) {
   ChildProcess child({"true"});
   // wait for the exit without reaping, so the pipe has no reader left
