@@ -7,6 +7,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
   ffmpeg gnuplot-nox clang-format ccache
+  # sweeps at scale: a single-node Slurm cluster for the tests, GNU parallel
+  slurm-wlm munge parallel
+  # scripts/bench_start.sh
+  hyperfine time
 )
 missing=()
 for p in "${packages[@]}"; do
