@@ -37,3 +37,15 @@ foreach(source ${test_sources})
   add_dependencies(${stem} sliderlab)
   gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
 endforeach()
+
+# Sweeps and runs over many processes, for real: a local single-node Slurm cluster (root,
+# Debian slurm-wlm and munge) and GNU parallel, checked byte for byte against one process.
+# Exit 77 (skipped) without the tools, or before sliderlab has `sweep --shard` and `merge`.
+foreach(mode slurm_run slurm_sweep parallel_run parallel_sweep)
+  add_test(NAME cluster_${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.sh ${mode}
+                   $<TARGET_FILE:sliderlab>)
+  # one cluster at a time: the daemons of two would compete for the cores
+  set_tests_properties(cluster_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       RESOURCE_LOCK sliderlab_cluster)
+endforeach()
