@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <thread>
 
 #include "cli/cli_support.h"
@@ -25,6 +26,14 @@ using Clock = std::chrono::steady_clock;
 
 const std::string kScenario = "scenarios/thesis/4_1_step.ini";
 const std::string kSmall = " --render-width=160 --render-height=90 --render-fps=5";
+
+// a render's staging folder (".render.partial-...") in folder
+bool partial_render_in(const fs::path& folder) {
+  if (!fs::is_directory(folder)) return false;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().filename().string().rfind(".render.partial-", 0) == 0) return true;
+  return false;
+}
 
 class RenderEntryTest : public CommandTest {
  protected:
@@ -77,37 +86,51 @@ TEST_F(RenderEntryTest, CompareRenderHasOneLanePerCaseInCaseOrder) {
   EXPECT_EQ(frames(out / "render"), in_process(lanes, "in_process"));
 }
 
+// Starts `sliderlab ARGS` (stderr to dir/stderr), sends it SIGTERM once `partial` shows a
+// render under way in `folder`, and returns its exit status.
+int terminate_while_rendering(const std::string& args, const fs::path& folder,
+                              const fs::path& stderr_file) {
+  const pid_t sliderlab = ::fork();
+  if (sliderlab == 0) {
+    const std::string command =
+        "exec '" + SLIDERLAB_BINARY + "' " + args + " 2>'" + stderr_file.string() + "'";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  while (!partial_render_in(folder) && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(partial_render_in(folder)) << "the render never started: " << args;
+  ::kill(sliderlab, SIGTERM);
+  int status = 0;
+  ::waitpid(sliderlab, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 TEST_F(RenderEntryTest, SigtermStopsTheRenderChildAndIsReportedOnce) {
-  // a run long enough to be caught rendering: 20 s at 30 fps
+  // runs long enough to be caught rendering: 20 s at 30 fps
   const fs::path run = dir_ / "long";
   ASSERT_EQ(sliderlab("run " + kScenario + " --no-plot -q --out '" + run.string() + "'").exit_code,
             0);
-  const pid_t parent = ::fork();
-  ASSERT_GE(parent, 0);
-  if (parent == 0) {
-    ::freopen((dir_ / "stderr").c_str(), "w", stderr);
-    ::execl(SLIDERLAB_BINARY.c_str(), "sliderlab", "render", run.c_str(), "--width", "320",
-            "--height", "180", "--no-video", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // SIGTERM once the render's staging folder exists (the child is drawing)
-  const auto staging = [&] {
-    for (const auto& entry : fs::directory_iterator(run))
-      if (entry.path().filename().string().rfind(".render.partial-", 0) == 0) return true;
-    return false;
+  const fs::path again = dir_ / "again";
+  const struct {
+    std::string command, args;
+    fs::path folder;
+  } cases[] = {
+      {"render", "render '" + run.string() + "' --width 320 --height 180 --no-video", run},
+      {"run",
+       "run '" + SLIDERLAB_SOURCE_DIR + "/" + kScenario +
+           "' --no-plot -q --render --render-width=320 --render-height=180 --out '" +
+           again.string() + "'",
+       again},
   };
-  const auto deadline = Clock::now() + std::chrono::seconds(20);
-  while (!staging() && Clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(staging()) << "the render never started";
-  ::kill(parent, SIGTERM);
-  int status = 0;
-  ASSERT_EQ(::waitpid(parent, &status, 0), parent);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
-  EXPECT_EQ(slurp(dir_ / "stderr"), "sliderlab render: terminated (SIGTERM)\n");
-  EXPECT_FALSE(staging()) << "the child removed its partial output";
-  EXPECT_FALSE(fs::exists(run / "render"));
+  for (const auto& c : cases) {
+    const fs::path err = dir_ / (c.command + ".stderr");
+    EXPECT_EQ(terminate_while_rendering(c.args, c.folder, err), 128 + SIGTERM) << c.command;
+    EXPECT_EQ(slurp(err), "sliderlab " + c.command + ": terminated (SIGTERM)\n");
+    EXPECT_FALSE(partial_render_in(c.folder)) << "the child removed its partial output";
+    EXPECT_FALSE(fs::exists(c.folder / "render")) << c.command;
+  }
 }
 
 TEST_F(RenderEntryTest, SliderlabLinksNoOsmesa) {
