@@ -45,7 +45,8 @@ foreach(mode slurm_run slurm_sweep parallel_run parallel_sweep)
   add_test(NAME cluster_${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.sh ${mode}
                    $<TARGET_FILE:sliderlab>)
-  # one cluster at a time: the daemons of two would compete for the cores
-  set_tests_properties(cluster_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+  # one cluster at a time (the daemons of two would compete for the cores); the timeout is
+  # above the sum of the script's own, so its trap always stops the daemons
+  set_tests_properties(cluster_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                        RESOURCE_LOCK sliderlab_cluster)
 endforeach()
