@@ -6,6 +6,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/render_command.h"
 #include "report/comparison.h"
 #include "report/plot.h"
 #include "scenario/describe.h"
@@ -135,6 +136,8 @@ fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
     }
   }
 #endif
+  // gnuplot starts while the runs simulate (its start-up is longer than a 4.1 run)
+  if (options.plot && command.shows_runs) report::start_gnuplot_early();
   return out;
 }
 
@@ -239,14 +242,10 @@ std::string write_table(const fs::path& out, const std::string& stem,
 void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
   if (!options.render) return;
 #ifdef SLIDERLAB_HAVE_RENDER
-  std::vector<render::Lane> lanes;
+  std::vector<RenderLaneFolder> lanes;  // the folders write_run filled
   for (const Run& run : runs)
-    lanes.push_back({run.name.empty() ? run.scenario.name : run.name,
-                     report::read_trace_csv(run.dir / "trace.csv")});
-  const render::RenderResult result = render::render_lanes(lanes, options.render_options);
-  if (!options.quiet)
-    std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",
-                result.video.string().c_str());
+    lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.dir});
+  render_lane_folders(lanes, options.render_options, options.quiet);
 #else
   (void)runs;
 #endif

@@ -1,14 +1,15 @@
 #include "report/trace.h"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "util/atomic_file.h"
-#include "util/decimal.h"
 
 namespace sliderlab::report {
 namespace {
@@ -34,32 +35,21 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
-void append_trace_header(std::string& text) {
+std::string trace_header() {
+  std::string header;
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
-    if (i) text += ',';
-    text += kTraceColumns[i];
+    if (i) header += ',';
+    header += kTraceColumns[i];
   }
-  text += '\n';
+  header += '\n';
+  return header;
 }
-
-void append_trace_row(std::string& text, const TraceRow& row) {
-  static const auto fields = row_fields();
-  for (size_t i = 0; i < fields.size(); ++i) {
-    if (i) text += ',';
-    util::append_shortest_decimal(text, row.*fields[i]);
-  }
-  text += '\n';
-}
-
-namespace {
-constexpr size_t kWriteChunk = 1 << 16;  // bytes of text handed to the stream at once
-}  // namespace
 
 TraceWriter::TraceWriter(const std::filesystem::path& path, long every)
-    : file_(path), every_(every) {
+    : file_(path), every_(every), chunk_(kTraceChunkBytes + kTraceRowMaxBytes) {
   if (every < 1)
     throw std::invalid_argument(path.string() + ": a trace keeps every N-th row for N >= 1");
-  append_trace_header(text_);
+  file_.stream() << trace_header();
 }
 
 void TraceWriter::add(const TraceRow& row, double) {
@@ -67,20 +57,26 @@ void TraceWriter::add(const TraceRow& row, double) {
   if (last_held_)
     last_ = row;
   else
-    append_trace_row(text_, row);
+    append_row(row);
   ++rows_;
-  if (text_.size() >= kWriteChunk) flush_text();
 }
 
-void TraceWriter::flush_text() {
-  file_.stream() << text_;
-  text_.clear();
+// rows go out in chunks of a buffer that is reused, not one string the size of the file
+// (growing it costs more in copies and page faults than the formatting)
+void TraceWriter::append_row(const TraceRow& row) {
+  used_ = static_cast<size_t>(formatter_.append(chunk_.data() + used_, row) - chunk_.data());
+  if (used_ >= kTraceChunkBytes) flush_chunk();
+}
+
+void TraceWriter::flush_chunk() {
+  file_.stream().write(chunk_.data(), static_cast<std::streamsize>(used_));
+  used_ = 0;
 }
 
 void TraceWriter::commit() {
-  if (last_held_) append_trace_row(text_, last_);
+  if (last_held_) append_row(last_);
   last_held_ = false;
-  flush_text();
+  flush_chunk();
   file_.commit();
 }
 
@@ -88,6 +84,29 @@ void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
   TraceWriter writer(path);
   for (const TraceRow& row : trace.rows) writer.add(row, 0.0);
   writer.commit();
+}
+
+char* TraceRowFormatter::append(char* out, const TraceRow& row) {
+  const auto fields = row_fields();
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) *out++ = ',';
+    const double value = row.*fields[i];
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
+    Cell& last = last_[i];
+    if (last.size != 0 && last.bits == bits) {
+      // the same bits as the row above: the same shortest digits
+      std::memcpy(out, last.text.data(), last.size);
+      out += last.size;
+      continue;
+    }
+    char* const end = std::to_chars(out, out + kCellMaxBytes, value).ptr;
+    last.bits = bits;
+    last.size = static_cast<std::uint8_t>(end - out);
+    std::memcpy(last.text.data(), out, last.size);
+    out = end;
+  }
+  *out++ = '\n';
+  return out;
 }
 
 Trace read_trace_csv(const std::filesystem::path& path) {

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -63,11 +65,32 @@ class TraceSinks : public TraceSink {
   std::vector<TraceSink*> sinks_;
 };
 
-// The CSV header line and one row's line, each with its '\n': the one place a trace's
-// text is formatted. Cells are in the shortest round-trip decimal form, so a trace
-// re-read gives the same doubles.
-void append_trace_header(std::string& text);
-void append_trace_row(std::string& text, const TraceRow& row);
+// The CSV header line, with its '\n' (rows: TraceRowFormatter below).
+std::string trace_header();
+
+// The longest shortest form of a double ("-2.2250738585072014e-308" is 24) and of a row.
+inline constexpr std::size_t kCellMaxBytes = 32;
+inline constexpr std::size_t kTraceRowMaxBytes = kTraceColumns.size() * (kCellMaxBytes + 1);
+inline constexpr std::size_t kTraceChunkBytes = 64 * 1024;  // written to the file at a time
+
+// Rows of the CSV form, one at a time, into a caller's buffer: the cells of
+// util::shortest_decimal (std::to_chars), comma-separated, and a newline. A cell whose
+// bits equal the row above's copies that row's text instead of formatting again (a
+// constant reference, a zero disturbance, a body at rest): the same bytes, fewer
+// conversions. For a writer that streams a trace as it runs as well as for the file.
+class TraceRowFormatter {
+ public:
+  // writes at most kTraceRowMaxBytes at out; returns the end of what it wrote
+  char* append(char* out, const TraceRow& row);
+
+ private:
+  struct Cell {
+    std::uint64_t bits = 0;
+    std::uint8_t size = 0;  // 0: nothing cached yet
+    std::array<char, kCellMaxBytes> text{};
+  };
+  std::array<Cell, kTraceColumns.size()> last_{};
+};
 
 // Streams trace.csv to a temporary beside path as rows arrive; commit() renames it into
 // place. Without commit() (an error, an interrupt) the temporary is removed: a partial
@@ -81,16 +104,20 @@ class TraceWriter : public TraceSink {
   void commit();
 
  private:
-  void flush_text();
+  void append_row(const TraceRow& row);
+  void flush_chunk();
   util::AtomicFile file_;
   long every_;
   long rows_ = 0;
-  std::string text_;  // formatted rows not yet handed to the stream
-  TraceRow last_{};   // the latest row not written (every > 1)
+  std::vector<char> chunk_;  // formatted rows not yet handed to the stream
+  std::size_t used_ = 0;     // bytes of chunk_ in use
+  TraceRowFormatter formatter_;
+  TraceRow last_{};  // the latest row not written (every > 1)
   bool last_held_ = false;
 };
 
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path);
+
 // Throws std::runtime_error("PATH:LINE: what") on a missing file, a missing column,
 // a non-numeric or non-finite cell, or times that do not increase.
 Trace read_trace_csv(const std::filesystem::path& path);
