@@ -50,6 +50,11 @@ sliderlab_library(sliderlab_sim src/sim sliderlab_util sliderlab_control sliderl
                   sliderlab_report PkgConfig::BULLET)
 sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim
                   Boost::program_options)
+# sweep: grids, the point pool, rows on disk, resume, shards and merge; its manifest
+# records the version
+sliderlab_library(sliderlab_sweep src/sweep sliderlab_scenario sliderlab_report
+                  nlohmann_json::nlohmann_json)
+target_compile_definitions(sliderlab_sweep PRIVATE SLIDERLAB_VERSION="${PROJECT_VERSION}")
 
 if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
@@ -61,7 +66,7 @@ list(FILTER cli_sources EXCLUDE REGEX "/main\\.cc$")
 add_library(sliderlab_cli STATIC ${cli_sources})
 target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings
-                      PUBLIC sliderlab_scenario sliderlab_report)
+                      PUBLIC sliderlab_scenario sliderlab_report sliderlab_sweep)
 if(TARGET sliderlab_render)
   target_link_libraries(sliderlab_cli PUBLIC sliderlab_render)
   target_compile_definitions(sliderlab_cli PUBLIC SLIDERLAB_HAVE_RENDER=1)

@@ -13,6 +13,7 @@
 #include "cli/friction_command.h"
 #include "cli/guarded.h"
 #include "cli/keys_command.h"
+#include "cli/merge_command.h"
 #include "cli/render_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -30,7 +31,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"run", run_main},         {"compare", compare_main}, {"sweep", sweep_main},
     {"keys", keys_main},       {"design", design_main},   {"friction", friction_main},
-    {"analyze", analyze_main},
+    {"analyze", analyze_main}, {"merge", merge_main},
 #ifdef SLIDERLAB_HAVE_RENDER
     {"render", render_main},
 #endif
@@ -43,6 +44,7 @@ void print_help() {
          "  run SCENARIO      simulate one scenario headless (trace, metrics, plot)\n"
          "  compare SCENARIO  no friction / uncompensated / compensated, side by side\n"
          "  sweep SCENARIO    metrics over a grid of key values (--grid KEY=V1,V2,...)\n"
+         "  merge OUT...      join the shards of a sweep (sweep --shard I/N) into one\n"
          "  design SCENARIO   the loops' internal controllers, closed loops, poles, residuals\n"
          "  analyze SCENARIO  margins, Nyquist curves and stability verdict of the loops\n"
          "  friction RIG      the rig's friction curve (and pre-sliding loop)\n"

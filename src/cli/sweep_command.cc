@@ -1,67 +1,100 @@
 #include "cli/sweep_command.h"
 
-#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "cli/runs.h"
+#include "scenario/unused.h"
+#include "sweep/grid.h"
+#include "sweep/manifest.h"
+#include "sweep/point_measure.h"
+#include "sweep/point_runner.h"
+#include "sweep/rank.h"
+#include "sweep/resume.h"
+#include "sweep/row_writer.h"
+#include "sweep/shard.h"
+#include "sweep/sweep_error.h"
+#include "sweep/sweep_outputs.h"
+#include "util/atomic_file.h"
+#include "util/progress.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
+namespace fs = std::filesystem;
 
 namespace {
 
 const RunsCommand kSweep{
     .name = "sweep",
     .folder_suffix = "-sweep",
-    .synopsis = " --grid KEY=V1,V2,...",
+    .synopsis = " --grid KEY=V1,V2,...|KEY=START:STOP:N|KEY=log:START:STOP:N [--grid ...]",
     .writes =
-        "Runs the scenario at every point of a grid of key values and writes the metrics "
-        "of each point to OUT/sweep.csv and OUT/sweep.md.",
+        "Runs the scenario at every point of a grid of key values, on all cores, and writes one\n"
+        "row per point to OUT/sweep.csv (point, the grid keys, every metric, diverged; in point\n"
+        "order, the same bytes for any --jobs), OUT/sweep.md, OUT/sweep.png (a heat map for two\n"
+        "axes, a line for one) and OUT/sweep.json (what --resume and `sliderlab merge` check).\n"
+        "Rows are appended to OUT/sweep.csv.partial as points finish; it becomes sweep.csv at\n"
+        "the end. Several --grid axes form every combination (the first axis slowest).\n"
+        "A sweep that finishes exits 0, also when points diverged (the summary counts them).",
     .shows_runs = false,
-};
-
-// one axis of a sweep: a scenario key and the values it takes
-struct GridAxis {
-  std::string key;
-  std::vector<std::string> values;
 };
 
 po::options_description sweep_options() {
   po::options_description options = runs_options(kSweep);
-  options.add_options()("grid", po::value<std::vector<std::string>>(),
-                        "KEY=V1,V2,...: a scenario key and its values; repeat for more axes "
-                        "(every combination runs)")(
-      "traces", po::bool_switch(), "keep every point's trace and metrics in OUT/point_NNN/");
+  const std::string limit = "run a grid of more than " + std::to_string(sweep::kPointLimit) +
+                            " points (refused without it)";
+  options.add_options()(
+      "grid", po::value<std::vector<std::string>>(),
+      "KEY=V1,V2,... (the values), KEY=START:STOP:N (N values, linear, both ends included) or "
+      "KEY=log:START:STOP:N (log-spaced); repeat for more axes")(
+      "zip", po::bool_switch(), "pair the axes' values (equal lengths) instead of combining them")(
+      "jobs,j", po::value<unsigned>(), "points run at once (default: every core)")(
+      "traces", po::bool_switch(),
+      "keep every point's trace and metrics in OUT/point_NNN/, written as it finishes")(
+      "resume", po::bool_switch(),
+      "continue the sweep in OUT from its sweep.csv.partial (the command must match "
+      "OUT/sweep.json); without it a sweep starts afresh")(
+      "shard", po::value<std::string>(),
+      "I/N: run only the points with index % N == I (I from 0); join shards with `sliderlab "
+      "merge`")("rank", po::value<std::string>(),
+                "METRIC: print the 10 best points by METRIC, lowest first (e.g. iae, "
+                "settling_time_2pct)")("force", po::bool_switch(), limit.c_str())(
+      "no-plot", po::bool_switch(), "skip the gnuplot figure");
   return options;
 }
 
-std::vector<GridAxis> grid_axes(const po::variables_map& values) {
-  if (!values.count("grid")) throw UsageError("command line: --grid: at least one axis is needed");
-  std::vector<GridAxis> grid;
-  for (const std::string& axis : values["grid"].as<std::vector<std::string>>()) {
-    const size_t equals = axis.find('=');
-    if (equals == std::string::npos || equals == 0 || equals + 1 == axis.size())
-      throw UsageError("command line: --grid: '" + axis + "' is not KEY=V1,V2,...");
-    grid.push_back({axis.substr(0, equals), split_list(axis.substr(equals + 1))});
-  }
-  return grid;
-}
+struct SweepPlan {
+  sweep::Grid grid;
+  sweep::Shard shard;
+  std::string rank = {};  // empty: no ranking
+  unsigned jobs = 1;
+  bool traces = false;
+  bool resume = false;
+  bool plot = true;
+};
 
-// every combination of the grid's values, the first axis slowest
-std::vector<std::vector<std::string>> grid_points(const std::vector<GridAxis>& grid) {
-  std::vector<std::vector<std::string>> points = {{}};
-  for (const GridAxis& axis : grid) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& point : points)
-      for (const std::string& value : axis.values) {
-        next.push_back(point);
-        next.back().push_back(value);
-      }
-    points = std::move(next);
+SweepPlan plan_of(const po::variables_map& values) {
+  if (!values.count("grid")) throw UsageError("command line: --grid: at least one axis is needed");
+  std::vector<sweep::Axis> axes;
+  for (const std::string& word : values["grid"].as<std::vector<std::string>>())
+    axes.push_back(sweep::parse_axis(word));
+  SweepPlan plan{sweep::Grid(std::move(axes), values["zip"].as<bool>()), {}};
+  plan.grid.check_limit(sweep::kPointLimit, values["force"].as<bool>());
+  if (values.count("shard")) plan.shard = sweep::parse_shard(values["shard"].as<std::string>());
+  if (values.count("rank")) {
+    plan.rank = values["rank"].as<std::string>();
+    sweep::check_rank_metric(plan.rank);
   }
-  return points;
+  plan.jobs = values.count("jobs") ? values["jobs"].as<unsigned>()
+                                   : std::max(1u, std::thread::hardware_concurrency());
+  if (plan.jobs == 0) throw UsageError("command line: --jobs: at least 1");
+  plan.traces = values["traces"].as<bool>();
+  plan.resume = values["resume"].as<bool>();
+  plan.plot = !values["no-plot"].as<bool>();
+  return plan;
 }
 
 std::string point_name(size_t index) {
@@ -70,32 +103,128 @@ std::string point_name(size_t index) {
   return name;
 }
 
+// the scenario at one point: the grid's values set over the command line's keys
+scenario::Scenario point_scenario(const RunsOptions& options, const sweep::Grid& grid,
+                                  size_t point) {
+  scenario::LoadOptions load = load_options(options);
+  load.overrides_source = "command line: --grid";
+  const std::vector<std::string> keys = grid.keys();
+  const std::vector<std::string> values = grid.point(point);
+  for (size_t a = 0; a < keys.size(); ++a) load.overrides.emplace_back(keys[a], values[a]);
+  return scenario::load(options.scenario, load);
+}
+
+// Every axis value loaded and built on its own, so a bad value is reported before any
+// output rather than at the point that first uses it.
+void check_axes(const RunsOptions& options, const sweep::Grid& grid) {
+  for (const sweep::Axis& axis : grid.axes())
+    for (const std::string& value : axis.values) {
+      scenario::LoadOptions load = load_options(options);
+      load.overrides_source = "command line: --grid";
+      load.overrides.emplace_back(axis.key, value);
+      scenario::build_simulation(scenario::load(options.scenario, load));
+    }
+}
+
+sweep::Manifest manifest_of(const RunsOptions& options, const SweepPlan& plan,
+                            const scenario::Scenario& base) {
+  std::ifstream in(options.scenario, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return {.version = sweep::build_version(),
+          .scenario_name = base.name,
+          .scenario_hash = sweep::content_hash(bytes),
+          .resolved_ini = base.resolved_ini,
+          .axes = plan.grid.axes(),
+          .zip = plan.grid.zipped(),
+          .total = plan.grid.size(),
+          .shard = plan.shard};
+}
+
+// Rows already in OUT/sweep.csv.partial, or nullopt when OUT/sweep.csv is complete. Without
+// --resume (or with nothing there to resume) OUT starts afresh with its manifest.
+std::optional<size_t> prepare_folder(const fs::path& out, const SweepPlan& plan,
+                                     const sweep::Manifest& manifest, const std::string& header) {
+  if (plan.resume && fs::exists(out / "sweep.json")) {
+    const std::string difference =
+        sweep::first_difference(sweep::read_manifest(out / "sweep.json"), manifest, true);
+    if (!difference.empty())
+      throw UsageError("command line: --resume: " + (out / "sweep.json").string() +
+                       ": the sweep there differs from this command in its " + difference);
+    if (fs::exists(out / "sweep.csv")) return std::nullopt;
+    return sweep::recover_partial(out / "sweep.csv.partial", header,
+                                  [&](size_t row) { return plan.shard.point_of_row(row); });
+  }
+  fs::create_directories(out);
+  for (const char* name : {"sweep.csv", "sweep.csv.partial", "sweep.md", "sweep.png"})
+    fs::remove(out / name);
+  util::write_file_atomically(out / "sweep.json", sweep::manifest_json(manifest));
+  return 0;
+}
+
+void print_summary(const sweep::Table& table, const sweep::Manifest& manifest,
+                   const fs::path& out) {
+  const size_t diverged_column = table.column("diverged");
+  size_t diverged = 0;
+  for (const auto& row : table.rows) diverged += row[diverged_column] == "true";
+  // a small table is worth reading on the screen; a big one is in the files
+  if (table.rows.size() <= 24)
+    std::cout << sweep::markdown_table(manifest.scenario_name, table) << "\n";
+  std::cout << "sweep " << manifest.scenario_name << ": " << table.rows.size() << " points";
+  if (manifest.shard.count > 1)
+    std::cout << " (shard " << manifest.shard.text() << " of " << manifest.total << ")";
+  std::cout << ", " << diverged << " diverged -> " << (out / "sweep.csv").string() << "\n";
+}
+
 }  // namespace
 
 int sweep_main(const std::vector<std::string>& args) {
   std::optional<ParsedRuns> parsed = parse_runs(kSweep, sweep_options(), args);
   if (!parsed) return kExitOk;
-  RunsOptions& options = parsed->options;
-  const std::vector<GridAxis> grid = grid_axes(parsed->values);
-  const bool traces = parsed->values["traces"].as<bool>();
-  const std::vector<std::vector<std::string>> points = grid_points(grid);
-  scenario::LoadOptions load = load_options(options);
-  load.overrides_source = "command line: --grid";
-  std::vector<Run> runs;
-  std::vector<std::string> columns;
-  for (const GridAxis& axis : grid) columns.push_back(axis.key);
-  for (size_t i = 0; i < points.size(); ++i) {
-    load.overrides.clear();
-    for (size_t a = 0; a < grid.size(); ++a) load.overrides.emplace_back(columns[a], points[i][a]);
-    runs.push_back({point_name(i), scenario::load(options.scenario, load), {}, {}});
+  const RunsOptions& options = parsed->options;
+  try {
+    const SweepPlan plan = plan_of(parsed->values);
+    const scenario::Scenario base = scenario::load(options.scenario, load_options(options));
+    check_axes(options, plan.grid);
+    const size_t rows = plan.shard.row_count(plan.grid.size());
+    if (rows > 0)
+      for (const scenario::UnusedKey& u :
+           scenario::unused_keys(point_scenario(options, plan.grid, plan.shard.index)))
+        std::cerr << scenario::warning_line(u) << "\n";
+    const fs::path out =
+        options.out.empty() ? fs::path("out") / (base.name + "-sweep") : options.out;
+    const sweep::Manifest manifest = manifest_of(options, plan, base);
+    const std::string header = sweep::header_line(plan.grid.keys());
+    const std::optional<size_t> done = prepare_folder(out, plan, manifest, header);
+    if (done) {
+      sweep::RowWriter writer(out / "sweep.csv.partial", header);
+      util::Progress progress("sweep", rows, "points", {.quiet = options.quiet}, *done);
+      const auto evaluate = [&](size_t row) {
+        const size_t point = plan.shard.point_of_row(row);
+        const scenario::Scenario s = point_scenario(options, plan.grid, point);
+        const auto keep = [&](const sim::RunResult& result, const report::Metrics& metrics) {
+          write_run({point_name(point), s, result, metrics}, out / point_name(point), false);
+        };
+        const report::Metrics metrics =
+            plan.traces ? sweep::measure_point(s, keep) : sweep::measure_point(s);
+        return sweep::PointOutcome{sweep::row_line(point, plan.grid.point(point), metrics),
+                                   metrics.diverged};
+      };
+      const auto deliver = [&](size_t, sweep::PointOutcome&& outcome) {
+        writer.append(outcome.row);
+        progress.advance(1, outcome.diverged ? 1 : 0);
+      };
+      sweep::run_rows(*done, rows, {.jobs = plan.jobs, .heartbeat = [&] { progress.update(); }},
+                      evaluate, deliver);
+      progress.finish();
+      writer.finish(out / "sweep.csv");
+    }
+    const sweep::Table table = sweep::write_sweep_outputs(out, manifest, plan.plot);
+    if (!options.quiet) print_summary(table, manifest, out);
+    if (!plan.rank.empty()) std::cout << sweep::ranking(table, plan.rank);
+    return kExitOk;
+  } catch (const sweep::SweepInputError& e) {
+    throw UsageError(e.what());
   }
-  const std::filesystem::path out = prepare_output(kSweep, options, runs);
-  simulate_all(runs);
-  if (traces)
-    for (const Run& run : runs) write_run(run, out / run.name, false);
-  const std::string markdown = write_table(out, "sweep", columns, points, runs);
-  if (!options.quiet) std::cout << markdown;
-  return exit_code(runs);
 }
 
 }  // namespace sliderlab::cli

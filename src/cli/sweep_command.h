@@ -1,10 +1,15 @@
-// `sliderlab sweep SCENARIO.ini --grid KEY=V1,V2,... [--grid ...] [--traces] [options]`:
-// the scenario at every point of a grid of key values.
+// `sliderlab sweep SCENARIO.ini --grid AXIS [--grid ...] [--zip] [-j N] [--traces] [--resume]
+// [--shard I/N] [--rank METRIC] [--force] [--no-plot] [options]`: the scenario at every
+// point of a grid of key values.
 //
-// Every combination of the axes' values runs (the first axis slowest), each point's keys
-// set over the scenario like command-line keys. Writes OUT/sweep.csv and OUT/sweep.md (one
-// row per point, the swept keys as label columns) and with --traces OUT/point_NNN/ as
-// `run` writes it. OUT defaults to out/<scenario.name>-sweep.
+//   --grid words → Grid (sweep/grid.h) → the shard's rows → [check every axis value, write
+//   OUT/sweep.json] → points on -j threads (sweep/point_runner.h), each reduced to one CSV
+//   row and its trace dropped → OUT/sweep.csv.partial in point order, one write per row
+//   → renamed to OUT/sweep.csv → sweep.md, sweep.png; --rank prints the best points
+//
+// --resume continues from sweep.csv.partial after a kill, redoing only the rows missing
+// (a torn last one included); --traces writes OUT/point_NNN/ as `run` does, as each point
+// finishes. OUT defaults to out/<scenario.name>-sweep.
 #pragma once
 
 #include <string>
@@ -12,8 +17,8 @@
 
 namespace sliderlab::cli {
 
-// args are the words after "sweep"; returns 0, or 3 when a point diverged. Throws on bad
-// input and on failure, for the guarded entry to report.
+// args are the words after "sweep"; returns 0 once every point ran, diverged or not.
+// Throws on bad input (exit 2, nothing written) and on failure, for the guarded entry.
 int sweep_main(const std::vector<std::string>& args);
 
 }  // namespace sliderlab::cli

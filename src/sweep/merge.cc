@@ -1,0 +1,87 @@
+#include "sweep/merge.h"
+
+#include <fstream>
+#include <memory>
+
+#include "sweep/sweep_error.h"
+#include "sweep/sweep_table.h"
+#include "util/atomic_file.h"
+
+namespace sliderlab::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+// the manifests, checked to be the shards 0..N-1 of one sweep, indexed by shard
+std::vector<fs::path> checked_shards(const std::vector<fs::path>& dirs, Manifest& first) {
+  if (dirs.empty()) throw SweepInputError("no shard folders given");
+  first = read_manifest(dirs.front() / "sweep.json");
+  std::vector<fs::path> by_index(first.shard.count);
+  for (const fs::path& dir : dirs) {
+    const Manifest m = read_manifest(dir / "sweep.json");
+    const std::string difference = first_difference(first, m, false);
+    if (!difference.empty())
+      throw SweepInputError(dir.string() + ": not a shard of the sweep in " +
+                            dirs.front().string() + ": its " + difference + " differs");
+    if (m.shard.count != first.shard.count)
+      throw SweepInputError(dir.string() + ": shard " + m.shard.text() + " of another split than " +
+                            dirs.front().string() + " (shard " + first.shard.text() + ")");
+    fs::path& slot = by_index[m.shard.index];
+    if (!slot.empty())
+      throw SweepInputError("shard " + m.shard.text() + " given twice: " + slot.string() + " and " +
+                            dir.string());
+    slot = dir;
+    if (!fs::exists(dir / "sweep.csv"))
+      throw SweepInputError(dir.string() + ": shard " + m.shard.text() +
+                            " is unfinished (no sweep.csv; finish it with --resume)");
+  }
+  for (size_t i = 0; i < by_index.size(); ++i)
+    if (by_index[i].empty())
+      throw SweepInputError("shard " + Shard{i, first.shard.count}.text() + " is missing");
+  return by_index;
+}
+
+// the next line of a shard's CSV, which must hold point
+std::string next_row(std::ifstream& in, const fs::path& csv, size_t point) {
+  std::string line;
+  if (!std::getline(in, line) || in.eof() || line.rfind(std::to_string(point) + ",", 0) != 0)
+    throw SweepInputError(csv.string() + ": no row for point " + std::to_string(point) +
+                          " where it belongs");
+  return line + "\n";
+}
+
+}  // namespace
+
+Manifest merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
+  Manifest merged;
+  const std::vector<fs::path> shards = checked_shards(dirs, merged);
+  const std::string header = header_line(Grid(merged.axes, merged.zip).keys());
+  std::vector<std::unique_ptr<std::ifstream>> inputs;
+  for (const fs::path& dir : shards) {
+    inputs.push_back(std::make_unique<std::ifstream>(dir / "sweep.csv", std::ios::binary));
+    std::string line;
+    if (!std::getline(*inputs.back(), line) || line + "\n" != header)
+      throw SweepInputError((dir / "sweep.csv").string() + ": not the header of this grid");
+  }
+  const bool created = !fs::exists(out);
+  try {
+    fs::create_directories(out);
+    util::AtomicFile csv(out / "sweep.csv");
+    csv.stream() << header;
+    const size_t n = shards.size();
+    for (size_t p = 0; p < merged.total; ++p)
+      csv.stream() << next_row(*inputs[p % n], shards[p % n] / "sweep.csv", p);
+    for (size_t i = 0; i < n; ++i)
+      if (inputs[i]->peek() != std::char_traits<char>::eof())
+        throw SweepInputError((shards[i] / "sweep.csv").string() + ": rows past the grid's end");
+    merged.shard = {};
+    util::write_file_atomically(out / "sweep.json", manifest_json(merged));
+    csv.commit();
+  } catch (...) {
+    if (created) fs::remove_all(out);
+    throw;
+  }
+  return merged;
+}
+
+}  // namespace sliderlab::sweep

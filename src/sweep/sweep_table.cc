@@ -1,0 +1,151 @@
+#include "sweep/sweep_table.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "sweep/sweep_error.h"
+#include "util/decimal.h"
+
+namespace sliderlab::sweep {
+namespace {
+
+void append_optional(std::string& line, const std::optional<double>& x) {
+  if (x) util::append_shortest_decimal(line, *x);
+}
+
+std::vector<std::string> split_line(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t at = line.find(',', start);
+    cells.push_back(line.substr(start, at - start));
+    if (at == std::string::npos) return cells;
+    start = at + 1;
+  }
+}
+
+// a number cell at four significant digits, anything else as it is
+std::string readable(const std::string& cell) {
+  char* end = nullptr;
+  const double x = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0') return cell.empty() ? "-" : cell;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+}  // namespace
+
+const std::vector<std::string>& metric_columns() {
+  static const std::vector<std::string> columns = {"iae",
+                                                   "ise",
+                                                   "settling_time_2pct",
+                                                   "overshoot_pct",
+                                                   "steady_state_error",
+                                                   "max_tail_error",
+                                                   "steady_state_error_delayed",
+                                                   "final_error",
+                                                   "settled",
+                                                   "tail_error_pp",
+                                                   "tail_velocity_pp",
+                                                   "tail_u_pp",
+                                                   "tail_f_hat_pp",
+                                                   "tail_error_frequency_hz",
+                                                   "u_rms",
+                                                   "u_peak",
+                                                   "u_total_variation",
+                                                   "breakaway_force",
+                                                   "peak_applied_force",
+                                                   "stalled",
+                                                   "diverged"};
+  return columns;
+}
+
+std::string header_line(const std::vector<std::string>& keys) {
+  std::string line = "point";
+  for (const std::string& key : keys) line += "," + key;
+  for (const std::string& column : metric_columns()) line += "," + column;
+  return line + "\n";
+}
+
+std::string row_line(size_t point, const std::vector<std::string>& values,
+                     const report::Metrics& m) {
+  std::string line = std::to_string(point);
+  for (const std::string& value : values) line += "," + value;
+  const auto number = [&line](double x) {
+    line += ',';
+    util::append_shortest_decimal(line, x);
+  };
+  const auto optional = [&line](const std::optional<double>& x) {
+    line += ',';
+    append_optional(line, x);
+  };
+  const auto flag = [&line](bool x) { line += x ? ",true" : ",false"; };
+  number(m.iae);
+  number(m.ise);
+  optional(m.settling_time_2pct);
+  optional(m.overshoot_pct);
+  number(m.steady_state_error);
+  number(m.max_tail_error);
+  number(m.steady_state_error_delayed);
+  number(m.final_error);
+  line += m.settled ? (*m.settled ? ",true" : ",false") : ",";
+  number(m.tail_error_pp);
+  number(m.tail_velocity_pp);
+  number(m.tail_u_pp);
+  number(m.tail_f_hat_pp);
+  optional(m.tail_error_frequency_hz);
+  number(m.u_rms);
+  number(m.u_peak);
+  number(m.u_total_variation);
+  number(m.breakaway_force);
+  number(m.peak_applied_force);
+  flag(m.stalled);
+  flag(m.diverged);
+  return line + "\n";
+}
+
+size_t Table::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  throw SweepInputError("no column '" + name + "' in the sweep's CSV");
+}
+
+Table parse_table(const std::string& csv) {
+  Table table;
+  size_t start = 0;
+  while (start < csv.size()) {
+    const size_t end = csv.find('\n', start);
+    const std::string line = csv.substr(start, end - start);
+    if (table.header.empty())
+      table.header = split_line(line);
+    else
+      table.rows.push_back(split_line(line));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return table;
+}
+
+std::string markdown_table(const std::string& title, const Table& table) {
+  std::string out = "# " + title + "\n\n|";
+  std::string rule = "|";
+  for (const std::string& column : table.header) {
+    out += " " + column + " |";
+    rule += "---|";
+  }
+  out += "\n" + rule + "\n";
+  // the point and its key values as written, the metrics at four digits
+  const size_t labels =
+      table.header.size() - std::min(table.header.size(), metric_columns().size());
+  for (const auto& row : table.rows) {
+    out += "|";
+    for (size_t i = 0; i < row.size(); ++i)
+      out += " " + (i < labels ? row[i] : readable(row[i])) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace sliderlab::sweep
