@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
   ffmpeg gnuplot-nox clang-format ccache
+  time  # GNU time, for bench/sweep_fig412.sh
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@
 #include "cli/runs.h"
 #include "report/plot.h"
 #include "scenario/cases.h"
+#include "util/progress.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
@@ -68,6 +69,19 @@ void plot_comparison(const std::vector<Run>& runs, const fs::path& out) {
   report::plot_cases(plots, first.name, tracked_signal(first), out / "comparison.png");
 }
 
+// the cases one at a time through simulate_all, so a long compare shows how far it is
+void simulate_with_progress(std::vector<Run>& runs, bool quiet) {
+  util::Progress progress("compare", runs.size(), "cases", {.quiet = quiet});
+  for (Run& run : runs) {
+    std::vector<Run> one;
+    one.push_back(std::move(run));
+    simulate_all(one);
+    run = std::move(one.front());
+    progress.advance();
+  }
+  progress.finish();
+}
+
 }  // namespace
 
 int compare_main(const std::vector<std::string>& args) {
@@ -82,7 +96,7 @@ int compare_main(const std::vector<std::string>& args) {
          {},
          {}});
   const fs::path out = prepare_output(kCompare, options, runs);
-  simulate_all(runs);
+  simulate_with_progress(runs, options.quiet);
   std::vector<std::vector<std::string>> labels;
   for (const Run& run : runs) {
     write_run(run, out / run.name, options.plot);

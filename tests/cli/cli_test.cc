@@ -175,7 +175,7 @@ TEST_F(Cli, SweepTabulatesEveryGridPointWithTheMetricsOfItsRun) {
                 "--traces --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = slurp(out / "sweep.csv");
-  EXPECT_EQ(csv.rfind("observer.k,observer.mu,iae,", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("point,observer.k,observer.mu,iae,", 0), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   // the k = 5 point is the scenario itself: the same IAE as a plain run, to the last digit
   const fs::path single = dir_ / "single";
@@ -184,7 +184,7 @@ TEST_F(Cli, SweepTabulatesEveryGridPointWithTheMetricsOfItsRun) {
   const std::string metrics = slurp(single / "metrics.json");
   const size_t at = metrics.find("\"iae\": ") + 7;
   const std::string iae = metrics.substr(at, metrics.find(',', at) - at);
-  EXPECT_NE(csv.find("5,1.2," + iae + ","), std::string::npos) << iae << "\n" << csv;
+  EXPECT_NE(csv.find("\n0,5,1.2," + iae + ","), std::string::npos) << iae << "\n" << csv;
   EXPECT_EQ(slurp(out / "point_000/metrics.json"), metrics);
   // a grid key is checked like any other
   const Result bad = sliderlab("sweep " + kScenario + " --grid observer.kk=1 --out '" +
