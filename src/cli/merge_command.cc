@@ -40,11 +40,12 @@ int merge_main(const std::vector<std::string>& args) {
     if (!rank.empty()) sweep::check_rank_metric(rank);
     const std::vector<fs::path> shards(line.files.begin(), line.files.end());
     const sweep::Manifest merged = sweep::merge_shards(shards, out);
-    const sweep::Table table = sweep::write_sweep_outputs(out, merged, !vm["no-plot"].as<bool>());
+    const sweep::SweepSummary summary =
+        sweep::write_sweep_outputs(out, merged, !vm["no-plot"].as<bool>(), rank);
     if (!vm["quiet"].as<bool>())
-      std::cout << "merged " << shards.size() << " shards: " << table.rows.size() << " points -> "
-                << (out / "sweep.csv").string() << "\n";
-    if (!rank.empty()) std::cout << sweep::ranking(table, rank);
+      std::cout << "merged " << shards.size() << " shards: " << summary.points << " points, "
+                << summary.diverged << " diverged -> " << (out / "sweep.csv").string() << "\n";
+    std::cout << summary.ranking;
     return kExitOk;
   } catch (const sweep::SweepInputError& e) {
     throw UsageError(e.what());

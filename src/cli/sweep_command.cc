@@ -1,6 +1,7 @@
 #include "cli/sweep_command.h"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "sweep/shard.h"
 #include "sweep/sweep_error.h"
 #include "sweep/sweep_outputs.h"
+#include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
 #include "util/progress.h"
 
@@ -161,18 +163,17 @@ std::optional<size_t> prepare_folder(const fs::path& out, const SweepPlan& plan,
   return 0;
 }
 
-void print_summary(const sweep::Table& table, const sweep::Manifest& manifest,
+void print_summary(const sweep::SweepSummary& summary, const sweep::Manifest& manifest,
                    const fs::path& out) {
-  const size_t diverged_column = table.column("diverged");
-  size_t diverged = 0;
-  for (const auto& row : table.rows) diverged += row[diverged_column] == "true";
   // a small table is worth reading on the screen; a big one is in the files
-  if (table.rows.size() <= 24)
-    std::cout << sweep::markdown_table(manifest.scenario_name, table) << "\n";
-  std::cout << "sweep " << manifest.scenario_name << ": " << table.rows.size() << " points";
+  if (summary.points <= 24) {
+    std::ifstream md(out / "sweep.md", std::ios::binary);
+    std::cout << md.rdbuf() << "\n";
+  }
+  std::cout << "sweep " << manifest.scenario_name << ": " << summary.points << " points";
   if (manifest.shard.count > 1)
     std::cout << " (shard " << manifest.shard.text() << " of " << manifest.total << ")";
-  std::cout << ", " << diverged << " diverged -> " << (out / "sweep.csv").string() << "\n";
+  std::cout << ", " << summary.diverged << " diverged -> " << (out / "sweep.csv").string() << "\n";
 }
 
 }  // namespace
@@ -218,9 +219,10 @@ int sweep_main(const std::vector<std::string>& args) {
       progress.finish();
       writer.finish(out / "sweep.csv");
     }
-    const sweep::Table table = sweep::write_sweep_outputs(out, manifest, plan.plot);
-    if (!options.quiet) print_summary(table, manifest, out);
-    if (!plan.rank.empty()) std::cout << sweep::ranking(table, plan.rank);
+    const sweep::SweepSummary summary =
+        sweep::write_sweep_outputs(out, manifest, plan.plot, plan.rank);
+    if (!options.quiet) print_summary(summary, manifest, out);
+    std::cout << summary.ranking;
     return kExitOk;
   } catch (const sweep::SweepInputError& e) {
     throw UsageError(e.what());

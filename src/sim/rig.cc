@@ -6,8 +6,23 @@
 
 namespace sliderlab::sim {
 
+namespace {
+
+// One body and no contacts: Bullet's default pools (4096 manifolds and as many collision
+// algorithms, megabytes zeroed at every construction) cost a short run more than its
+// physics and a sweep point a tenth of its time. Pools only place memory; results are
+// the same.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 4;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 4;
+  return info;
+}
+
+}  // namespace
+
 struct Rig::Bullet {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{small_pools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

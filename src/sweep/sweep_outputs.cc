@@ -1,13 +1,14 @@
 #include "sweep/sweep_outputs.h"
 
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
+#include <optional>
 
 #include "report/plot.h"
 #include "report/sweep_plot.h"
+#include "sweep/rank.h"
+#include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
 
 namespace sliderlab::sweep {
@@ -15,47 +16,59 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-void plot(const fs::path& out, const Manifest& manifest, const Table& table) {
-  // zipped axes run along the first one; three or more axes have no figure
+// the figure's axes: zipped axes run along the first one; none for three or more axes or
+// for a shard (every N-th point: its figure would have holes, the merged one has none)
+std::vector<report::SweepPlotAxis> plot_axes(const Manifest& manifest) {
   std::vector<report::SweepPlotAxis> axes;
   for (const Axis& axis : manifest.axes) axes.push_back({axis.key, axis.values});
   if (manifest.zip) axes.resize(1);
-  // a shard holds every N-th point: its figure would have holes, the merged one has none
-  if (axes.size() > 2 || table.rows.empty() || manifest.shard.count > 1) return;
-  const std::string metric = plotted_metric(table);
-  const size_t column = table.column(metric);
-  const size_t diverged = table.column("diverged");
-  std::vector<double> values;
-  for (const auto& row : table.rows)
-    values.push_back(row[diverged] == "true" || row[column].empty()
-                         ? std::numeric_limits<double>::quiet_NaN()
-                         : std::strtod(row[column].c_str(), nullptr));
-  report::plot_sweep(axes, values, metric,
-                     manifest.scenario_name + ": " + metric + " over the grid", out / "sweep.png");
+  if (axes.size() > 2 || manifest.shard.count > 1) axes.clear();
+  return axes;
+}
+
+double cell_value(const std::string& cell, bool diverged) {
+  return diverged || cell.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                  : std::strtod(cell.c_str(), nullptr);
 }
 
 }  // namespace
 
-std::string plotted_metric(const Table& table) {
-  const size_t settling = table.column("settling_time_2pct");
-  for (const auto& row : table.rows)
-    if (!row[settling].empty()) return "settling_time_2pct";
-  return "iae";
-}
-
-Table write_sweep_outputs(const fs::path& out, const Manifest& manifest, bool plot_it) {
-  Table table = parse_table(read_file(out / "sweep.csv"));
-  util::write_file_atomically(out / "sweep.md", markdown_table(manifest.scenario_name, table));
-  if (plot_it && report::plotting_available()) plot(out, manifest, table);
-  return table;
+SweepSummary write_sweep_outputs(const fs::path& out, const Manifest& manifest, bool plot,
+                                 const std::string& rank_metric) {
+  CsvReader csv(out / "sweep.csv");
+  const size_t settling = csv.column("settling_time_2pct");
+  const size_t iae = csv.column("iae");
+  const size_t diverged = csv.column("diverged");
+  std::optional<Ranking> ranking;
+  if (!rank_metric.empty()) ranking.emplace(csv.header(), rank_metric);
+  const std::vector<report::SweepPlotAxis> axes = plot_axes(manifest);
+  const bool plotting = plot && !axes.empty() && report::plotting_available();
+  // one number per point for the figure: the settling times, and IAE should none settle
+  std::vector<double> settling_times, iaes;
+  bool any_settled = false;
+  SweepSummary summary;
+  util::AtomicFile md(out / "sweep.md");
+  md.stream() << markdown_head(manifest.scenario_name, csv.header());
+  for (std::vector<std::string> cells; csv.next(cells);) {
+    md.stream() << markdown_row(csv.header(), cells);
+    const bool bad = cells[diverged] == "true";
+    ++summary.points;
+    summary.diverged += bad;
+    if (ranking) ranking->add(cells);
+    if (!plotting) continue;
+    settling_times.push_back(cell_value(cells[settling], bad));
+    iaes.push_back(cell_value(cells[iae], bad));
+    any_settled = any_settled || !std::isnan(settling_times.back());
+  }
+  md.commit();
+  if (plotting && summary.points > 0) {
+    const std::string metric = any_settled ? "settling_time_2pct" : "iae";
+    report::plot_sweep(axes, any_settled ? settling_times : iaes, metric,
+                       manifest.scenario_name + ": " + metric + " over the grid",
+                       out / "sweep.png");
+  }
+  if (ranking) summary.ranking = ranking->text();
+  return summary;
 }
 
 }  // namespace sliderlab::sweep

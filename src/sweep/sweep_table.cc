@@ -12,17 +12,6 @@
 namespace sliderlab::sweep {
 namespace {
 
-std::vector<std::string> split_line(const std::string& line) {
-  std::vector<std::string> cells;
-  size_t start = 0;
-  while (true) {
-    const size_t at = line.find(',', start);
-    cells.push_back(line.substr(start, at - start));
-    if (at == std::string::npos) return cells;
-    start = at + 1;
-  }
-}
-
 // a number cell at four significant digits, anything else as it is
 std::string readable(const std::string& cell) {
   char* end = nullptr;
@@ -108,46 +97,55 @@ std::string row_line(size_t point, const std::vector<std::string>& values, const
   return line + "\n";
 }
 
-size_t Table::column(const std::string& name) const {
-  for (size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return i;
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t at = line.find(',', start);
+    cells.push_back(line.substr(start, at - start));
+    if (at == std::string::npos) return cells;
+    start = at + 1;
+  }
+}
+
+CsvReader::CsvReader(const std::filesystem::path& csv) : in_(csv, std::ios::binary) {
+  if (!in_ || !std::getline(in_, line_)) throw std::runtime_error(csv.string() + ": cannot read");
+  header_ = split_cells(line_);
+}
+
+size_t CsvReader::column(const std::string& name) const {
+  for (size_t i = 0; i < header_.size(); ++i)
+    if (header_[i] == name) return i;
   throw SweepInputError("no column '" + name + "' in the sweep's CSV");
 }
 
-Table parse_table(const std::string& csv) {
-  Table table;
-  size_t start = 0;
-  while (start < csv.size()) {
-    const size_t end = csv.find('\n', start);
-    const std::string line = csv.substr(start, end - start);
-    if (table.header.empty())
-      table.header = split_line(line);
-    else
-      table.rows.push_back(split_line(line));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return table;
+bool CsvReader::next(std::vector<std::string>& cells) {
+  if (!std::getline(in_, line_) || in_.eof()) return false;
+  cells = split_cells(line_);
+  return true;
 }
 
-std::string markdown_table(const std::string& title, const Table& table) {
+size_t label_columns(const std::vector<std::string>& header) {
+  return header.size() - std::min(header.size(), metric_columns().size());
+}
+
+std::string markdown_head(const std::string& title, const std::vector<std::string>& header) {
   std::string out = "# " + title + "\n\n|";
   std::string rule = "|";
-  for (const std::string& column : table.header) {
+  for (const std::string& column : header) {
     out += " " + column + " |";
     rule += "---|";
   }
-  out += "\n" + rule + "\n";
-  // the point and its key values as written, the metrics at four digits
-  const size_t labels =
-      table.header.size() - std::min(table.header.size(), metric_columns().size());
-  for (const auto& row : table.rows) {
-    out += "|";
-    for (size_t i = 0; i < row.size(); ++i)
-      out += " " + (i < labels ? row[i] : readable(row[i])) + " |";
-    out += "\n";
-  }
-  return out;
+  return out + "\n" + rule + "\n";
+}
+
+std::string markdown_row(const std::vector<std::string>& header,
+                         const std::vector<std::string>& cells) {
+  const size_t labels = label_columns(header);
+  std::string out = "|";
+  for (size_t i = 0; i < cells.size(); ++i)
+    out += " " + (i < labels ? cells[i] : readable(cells[i])) + " |";
+  return out + "\n";
 }
 
 }  // namespace sliderlab::sweep
