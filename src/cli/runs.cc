@@ -22,7 +22,7 @@ void print_usage(const RunsCommand& command, const po::options_description& opti
             << " [--section.key=value ...]\n\n"
             << command.writes << "\n"
             << "Any scenario key can be set as --section.key=value (see `sliderlab keys`).\n\n"
-            << options << "\nexit codes: 0 ok, 2 bad input, 3 diverged\n";
+            << options << "\nexit codes: " << command.exit_codes << "\n";
 }
 
 std::string seconds_or_dash(const std::optional<double>& t) {

@@ -32,6 +32,7 @@ struct RunsCommand {
   std::string synopsis{};       // usage words after [options], e.g. " --grid KEY=V1,V2,..."
   std::string writes;           // --help: what the command runs and writes
   bool shows_runs = true;       // has --render* and --no-plot
+  std::string exit_codes = "0 ok, 2 bad input, 3 diverged";  // --help's last line
 };
 
 struct RunsOptions {

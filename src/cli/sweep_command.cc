@@ -42,6 +42,9 @@ const RunsCommand kSweep{
         "the end. Several --grid axes form every combination (the first axis slowest).\n"
         "A sweep that finishes exits 0, also when points diverged (the summary counts them).",
     .shows_runs = false,
+    .exit_codes =
+        "0 every point ran (diverged ones too), 2 bad input, 130/143 stopped by "
+        "SIGINT/SIGTERM (finished rows kept for --resume)",
 };
 
 po::options_description sweep_options() {
@@ -57,8 +60,9 @@ po::options_description sweep_options() {
       "traces", po::bool_switch(),
       "keep every point's trace and metrics in OUT/point_NNN/, written as it finishes")(
       "resume", po::bool_switch(),
-      "continue the sweep in OUT from its sweep.csv.partial (the command must match "
-      "OUT/sweep.json); without it a sweep starts afresh")(
+      "continue the sweep in OUT from its sweep.csv.partial, redoing only missing rows (the "
+      "command must match OUT/sweep.json; a folder without one starts afresh); without "
+      "--resume a sweep starts afresh")(
       "shard", po::value<std::string>(),
       "I/N: run only the points with index % N == I (I from 0); join shards with `sliderlab "
       "merge`")("rank", po::value<std::string>(),

@@ -60,17 +60,20 @@ Manifest read_manifest(const std::filesystem::path& path) {
   try {
     const json j = json::parse(in);
     Manifest m;
-    m.version = j.at("sliderlab_version").get<std::string>();
-    m.scenario_name = j.at("scenario").at("name").get<std::string>();
-    m.scenario_hash = j.at("scenario").at("file_hash").get<std::string>();
-    m.resolved_ini = j.at("scenario").at("resolved_ini").get<std::string>();
+    // the text fields by where they sit in the JSON
+    const std::pair<const char*, std::string Manifest::*> texts[] = {
+        {"/sliderlab_version", &Manifest::version},
+        {"/scenario/name", &Manifest::scenario_name},
+        {"/scenario/file_hash", &Manifest::scenario_hash},
+        {"/scenario/resolved_ini", &Manifest::resolved_ini}};
+    for (const auto& [where, field] : texts)
+      m.*field = j.at(json::json_pointer(where)).get<std::string>();
     for (const json& axis : j.at("grid").at("axes"))
       m.axes.push_back(
           {axis.at("key").get<std::string>(), axis.at("values").get<std::vector<std::string>>()});
     m.zip = j.at("grid").at("zip").get<bool>();
     m.total = j.at("grid").at("points").get<size_t>();
-    m.shard.index = j.at("shard").at("index").get<size_t>();
-    m.shard.count = j.at("shard").at("count").get<size_t>();
+    m.shard = {j.at("shard").at("index").get<size_t>(), j.at("shard").at("count").get<size_t>()};
     if (m.shard.count == 0 || m.shard.index >= m.shard.count)
       throw SweepInputError("shard " + m.shard.text() + " is not I/N with 0 <= I < N");
     return m;
