@@ -46,6 +46,13 @@ class SweepCommand : public testing::CommandTest {
     return words(out, "1:20:10", "1:2:20", "2", more);
   }
 
+  // the long sweep run through, its CSV
+  std::string straight_run() {
+    EXPECT_EQ(run(long_sweep(dir_ / "straight", {"-j", "2"})), 0);
+    EXPECT_EQ(testing::line_count(dir_ / "straight/sweep.csv"), 201u);
+    return slurp(dir_ / "straight/sweep.csv");
+  }
+
   // killed with `signal` once rows are on disk, then resumed: the straight run's bytes
   void expect_resume_after(int signal, const std::string& straight) {
     SCOPED_TRACE("signal " + std::to_string(signal));
@@ -80,16 +87,23 @@ TEST_F(SweepCommand, CsvBytesAreTheSameForOneAndTwoJobs) {
   EXPECT_FALSE(fs::exists(dir_ / "two/sweep.csv.partial"));
 }
 
-TEST_F(SweepCommand, KilledAtAnyMomentAndResumedEqualsAStraightRun) {
-  ASSERT_EQ(run(long_sweep(dir_ / "straight", {"-j", "2"})), 0);
-  const std::string straight = slurp(dir_ / "straight/sweep.csv");
-  ASSERT_EQ(testing::line_count(dir_ / "straight/sweep.csv"), 201u);
-  for (const int signal : {SIGINT, SIGTERM, SIGKILL}) expect_resume_after(signal, straight);
+TEST_F(SweepCommand, StoppedBySigintAndResumedEqualsAStraightRun) {
+  expect_resume_after(SIGINT, straight_run());
+}
+
+TEST_F(SweepCommand, StoppedBySigtermAndResumedEqualsAStraightRun) {
+  expect_resume_after(SIGTERM, straight_run());
+}
+
+TEST_F(SweepCommand, KilledBySigkillWithATornLineAndResumedEqualsAStraightRun) {
+  const std::string straight = straight_run();
+  expect_resume_after(SIGKILL, straight);
   // resuming a finished sweep runs nothing and changes nothing
-  const auto before = fs::last_write_time(dir_ / "straight/sweep.csv");
-  ASSERT_EQ(run(long_sweep(dir_ / "straight", {"--resume"})), 0);
-  EXPECT_EQ(fs::last_write_time(dir_ / "straight/sweep.csv"), before);
-  EXPECT_EQ(slurp(dir_ / "straight/sweep.csv"), straight);
+  const fs::path done = dir_ / "straight";
+  const auto before = fs::last_write_time(done / "sweep.csv");
+  ASSERT_EQ(run(long_sweep(done, {"--resume"})), 0);
+  EXPECT_EQ(fs::last_write_time(done / "sweep.csv"), before);
+  EXPECT_EQ(slurp(done / "sweep.csv"), straight);
 }
 
 TEST_F(SweepCommand, ResumeRefusesAnotherCommandAndLeavesTheFolderAlone) {
