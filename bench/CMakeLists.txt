@@ -7,7 +7,7 @@ foreach(source ${bench_sources})
   get_filename_component(stem ${source} NAME_WE)
   add_executable(${stem} ${source})
   target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
-                        benchmark::benchmark benchmark::benchmark_main)
+                        sliderlab_sweep benchmark::benchmark benchmark::benchmark_main)
   if(TARGET sliderlab_render)
     target_link_libraries(${stem} PRIVATE sliderlab_render)
   endif()

@@ -160,8 +160,10 @@ std::optional<size_t> prepare_folder(const fs::path& out, const SweepPlan& plan,
     return sweep::recover_partial(out / "sweep.csv.partial", header,
                                   [&](size_t row) { return plan.shard.point_of_row(row); });
   }
+  // the old manifest goes first: a kill before the new one is written leaves a folder that
+  // --resume starts afresh, never an old sweep.csv that a new manifest would call complete
   fs::create_directories(out);
-  for (const char* name : {"sweep.csv", "sweep.csv.partial", "sweep.md", "sweep.png"})
+  for (const char* name : {"sweep.json", "sweep.csv", "sweep.csv.partial", "sweep.md", "sweep.png"})
     fs::remove(out / name);
   util::write_file_atomically(out / "sweep.json", sweep::manifest_json(manifest));
   return 0;
