@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdio>
 
 #include "cli/cli_support.h"
 #include "cli/sweep_support.h"
@@ -104,6 +105,35 @@ TEST_F(SweepCommand, KilledBySigkillWithATornLineAndResumedEqualsAStraightRun) {
   ASSERT_EQ(run(long_sweep(done, {"--resume"})), 0);
   EXPECT_EQ(fs::last_write_time(done / "sweep.csv"), before);
   EXPECT_EQ(slurp(done / "sweep.csv"), straight);
+}
+
+TEST_F(SweepCommand, TracesAreWrittenAsEachPointFinishes) {
+  const fs::path out = dir_ / "traces";
+  Child child = Child::start(long_sweep(out, {"-j", "2", "--traces"}));
+  ASSERT_TRUE(testing::wait_for_lines(out / "sweep.csv.partial", 11, std::chrono::seconds(30)));
+  kill(child.pid, SIGKILL);
+  child.wait();
+  ASSERT_FALSE(fs::exists(out / "sweep.csv")) << "the sweep ended before the kill";
+  // every row on disk has its point's folder: the header and rows 0..9 at least
+  for (int point = 0; point < 10; ++point) {
+    char name[32];
+    std::snprintf(name, sizeof name, "point_%03d", point);
+    EXPECT_TRUE(fs::exists(out / name / "metrics.json")) << name;
+  }
+}
+
+TEST_F(SweepCommand, ZippedLogAndLinearAxesGiveTheHandComputedPoints) {
+  const fs::path out = dir_ / "zip";
+  ASSERT_EQ(
+      run({"sweep", kScenario, "--grid", "observer.k=log:1:100:3", "--grid", "observer.mu=1:2:3",
+           "--zip", "--scenario.duration=0.5", "-q", "--no-plot", "--out", out.string()}),
+      0);
+  const std::string csv = slurp(out / "sweep.csv");
+  ASSERT_EQ(testing::line_count(out / "sweep.csv"), 4u) << csv;
+  // pairs (1, 1), (10, 1.5), (100, 2)
+  EXPECT_NE(csv.find("\n0,1,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,10,1.5,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,100,2,"), std::string::npos) << csv;
 }
 
 TEST_F(SweepCommand, ResumeRefusesAnotherCommandAndLeavesTheFolderAlone) {
