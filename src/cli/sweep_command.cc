@@ -72,6 +72,11 @@ po::options_description sweep_options() {
   return options;
 }
 
+// a range axis even --force does not make (its values are held while the sweep runs)
+constexpr size_t kMaxAxisValues = 10'000'000;
+// threads a sweep starts at most
+constexpr unsigned kMaxJobs = 1024;
+
 struct SweepPlan {
   sweep::Grid grid;
   sweep::Shard shard;
@@ -84,11 +89,12 @@ struct SweepPlan {
 
 SweepPlan plan_of(const po::variables_map& values) {
   if (!values.count("grid")) throw UsageError("command line: --grid: at least one axis is needed");
+  const bool force = values["force"].as<bool>();
   std::vector<sweep::Axis> axes;
   for (const std::string& word : values["grid"].as<std::vector<std::string>>())
-    axes.push_back(sweep::parse_axis(word));
+    axes.push_back(sweep::parse_axis(word, force ? kMaxAxisValues : sweep::kPointLimit));
   SweepPlan plan{sweep::Grid(std::move(axes), values["zip"].as<bool>()), {}};
-  plan.grid.check_limit(sweep::kPointLimit, values["force"].as<bool>());
+  plan.grid.check_limit(sweep::kPointLimit, force);
   if (values.count("shard")) plan.shard = sweep::parse_shard(values["shard"].as<std::string>());
   if (values.count("rank")) {
     plan.rank = values["rank"].as<std::string>();
@@ -96,7 +102,8 @@ SweepPlan plan_of(const po::variables_map& values) {
   }
   plan.jobs = values.count("jobs") ? values["jobs"].as<unsigned>()
                                    : std::max(1u, std::thread::hardware_concurrency());
-  if (plan.jobs == 0) throw UsageError("command line: --jobs: at least 1");
+  if (plan.jobs == 0 || plan.jobs > kMaxJobs)
+    throw UsageError("command line: --jobs: from 1 to " + std::to_string(kMaxJobs));
   plan.traces = values["traces"].as<bool>();
   plan.resume = values["resume"].as<bool>();
   plan.plot = !values["no-plot"].as<bool>();

@@ -44,11 +44,14 @@ std::string rounded(double x) {
 
 // START:STOP:N, evenly spaced in x or, for log, in log10 x
 std::vector<std::string> range(const std::string& word, const std::vector<std::string>& parts,
-                               bool log) {
+                               bool log, size_t max_values) {
   const double start = number(word, parts[0]);
   const double stop = number(word, parts[1]);
   const double n = number(word, parts[2]);
-  if (n < 1 || n != std::floor(n) || n > 1e9) bad_word(word, "N must be a whole number >= 1");
+  if (n < 1 || n != std::floor(n)) bad_word(word, "N must be a whole number >= 1");
+  if (n > double(max_values))
+    bad_word(word, "N over the limit of " + std::to_string(max_values) +
+                       " points (add --force to run more)");
   if (n == 1 && start != stop) bad_word(word, "one value needs START = STOP");
   if (log && (start <= 0 || stop <= 0)) bad_word(word, "a log range needs START and STOP > 0");
   const double from = log ? std::log10(start) : start;
@@ -65,7 +68,7 @@ std::vector<std::string> range(const std::string& word, const std::vector<std::s
 
 }  // namespace
 
-Axis parse_axis(const std::string& word) {
+Axis parse_axis(const std::string& word, size_t max_values) {
   const size_t equals = word.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == word.size())
     bad_word(word, "not KEY=V1,V2,..., KEY=START:STOP:N or KEY=log:START:STOP:N");
@@ -81,7 +84,7 @@ Axis parse_axis(const std::string& word) {
   const bool log = parts.front() == "log";
   if (log) parts.erase(parts.begin());
   if (parts.size() != 3) bad_word(word, "a range is START:STOP:N or log:START:STOP:N");
-  axis.values = range(word, parts, log);
+  axis.values = range(word, parts, log, max_values);
   return axis;
 }
 

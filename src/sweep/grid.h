@@ -22,12 +22,13 @@ struct Axis {
   std::vector<std::string> values;  // as handed to the scenario
 };
 
-// Throws SweepInputError naming the word: no '=', an empty key or value, a range with
-// N < 2 (N = 1 needs START = STOP), a non-number, a log range with a bound <= 0.
-Axis parse_axis(const std::string& word);
-
 // The default largest grid a sweep runs without --force.
 inline constexpr std::size_t kPointLimit = 100000;
+
+// Throws SweepInputError naming the word: no '=', an empty key or value, a range with
+// N < 1 or N = 1 and START != STOP, a non-number, a log range with a bound <= 0, or a
+// range of more than max_values values (refused before they are made).
+Axis parse_axis(const std::string& word, std::size_t max_values = kPointLimit);
 
 class Grid {
  public:

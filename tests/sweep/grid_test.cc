@@ -79,9 +79,13 @@ TEST(Grid, PointLimitNeedsForce) {
   EXPECT_NO_THROW(grid.check_limit(kPointLimit, true));
   EXPECT_NO_THROW(grid.check_limit(120000, false));
   // a product past size_t saturates rather than wrapping to a small number
-  std::vector<Axis> huge(8, parse_axis("a.x=1:1000000:1000000"));
+  std::vector<Axis> huge(8, parse_axis("a.x=1:1000:1000"));
   for (size_t i = 0; i < huge.size(); ++i) huge[i].key = "a.k" + std::to_string(i);
   EXPECT_THROW(Grid(huge, false).check_limit(kPointLimit, false), SweepInputError);
+  // a range over the limit is refused before its values are made
+  EXPECT_THROW(parse_axis("a.x=0:1:100001"), SweepInputError);
+  EXPECT_THROW(parse_axis("a.x=0:1:1000000000000", 1000), SweepInputError);
+  EXPECT_EQ(parse_axis("a.x=0:1:100001", 200000).values.size(), 100001u);
 }
 
 }  // namespace
