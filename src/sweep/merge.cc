@@ -13,11 +13,16 @@ namespace fs = std::filesystem;
 namespace {
 
 // the manifests, checked to be the shards 0..N-1 of one sweep, indexed by shard
-std::vector<fs::path> checked_shards(const std::vector<fs::path>& dirs, Manifest& first) {
+std::vector<fs::path> checked_shards(const std::vector<fs::path>& dirs, const fs::path& out,
+                                     Manifest& first) {
   if (dirs.empty()) throw SweepInputError("no shard folders given");
   first = read_manifest(dirs.front() / "sweep.json");
   std::vector<fs::path> by_index(first.shard.count);
   for (const fs::path& dir : dirs) {
+    std::error_code error;
+    if (fs::equivalent(dir, out, error))
+      throw SweepInputError("command line: --out: " + out.string() +
+                            " is one of the shards; merge into another folder");
     const Manifest m = read_manifest(dir / "sweep.json");
     const std::string difference = first_difference(first, m, false);
     if (!difference.empty())
@@ -54,7 +59,7 @@ std::string next_row(std::ifstream& in, const fs::path& csv, size_t point) {
 
 Manifest merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
   Manifest merged;
-  const std::vector<fs::path> shards = checked_shards(dirs, merged);
+  const std::vector<fs::path> shards = checked_shards(dirs, out, merged);
   const std::string header = header_line(Grid(merged.axes, merged.zip).keys());
   std::vector<std::unique_ptr<std::ifstream>> inputs;
   for (const fs::path& dir : shards) {

@@ -87,6 +87,12 @@ TEST_F(MergeTest, MissingDuplicatedUnfinishedOrForeignShardsAreRefused) {
   grid_[0].values[6] = "8";
   expect_refused({s0, s1, folder("foreign", {2, 3})}, "grid differs");
   expect_refused({dir_ / "nowhere"}, "not a sweep output folder");
+  try {
+    merge_shards({s0, s1, s2}, s1);
+    ADD_FAILURE() << "merged into a shard";
+  } catch (const SweepInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is one of the shards"), std::string::npos);
+  }
 }
 
 TEST_F(MergeTest, ARowOutOfPlaceLeavesNothingBehind) {
