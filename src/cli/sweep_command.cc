@@ -139,6 +139,15 @@ void check_axes(const RunsOptions& options, const sweep::Grid& grid) {
     }
 }
 
+// The resolved keys without comment lines: those name files by the path they were given
+// (relative or absolute), which differs between shards started from other folders.
+std::string keys_only(const std::string& resolved_ini) {
+  std::string keys;
+  for (const std::string& line : split_list(resolved_ini, '\n'))
+    if (!line.empty() && line.front() != '#') keys += line + "\n";
+  return keys;
+}
+
 sweep::Manifest manifest_of(const RunsOptions& options, const SweepPlan& plan,
                             const scenario::Scenario& base) {
   std::ifstream in(options.scenario, std::ios::binary);
@@ -146,7 +155,7 @@ sweep::Manifest manifest_of(const RunsOptions& options, const SweepPlan& plan,
   return {.version = sweep::build_version(),
           .scenario_name = base.name,
           .scenario_hash = sweep::content_hash(bytes),
-          .resolved_ini = base.resolved_ini,
+          .resolved_ini = keys_only(base.resolved_ini),
           .axes = plan.grid.axes(),
           .zip = plan.grid.zipped(),
           .total = plan.grid.size(),

@@ -23,7 +23,8 @@ struct Manifest {
   std::string version;        // the sliderlab that wrote it
   std::string scenario_name;  // [scenario] name, the tables' title
   std::string scenario_hash;  // FNV-1a 64 of the scenario file's bytes, hex
-  std::string resolved_ini;   // every key of the scenario as the points start from it
+  std::string resolved_ini;   // every key of the scenario as the points start from it (no
+                              // comments: they name files by the path given)
   std::vector<Axis> axes;
   bool zip = false;
   std::size_t total = 0;  // points in the whole grid

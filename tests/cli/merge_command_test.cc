@@ -46,6 +46,21 @@ TEST_F(MergeCommand, ShardsMergedEqualTheWholeSweep) {
   }
 }
 
+TEST_F(MergeCommand, ShardsGivenTheScenarioByAnotherPathStillMerge) {
+  // a cluster task may name the scenario by its absolute path, another by a relative one
+  ASSERT_EQ(sweep(dir_ / "shard0", "0/2").exit_code, 0);
+  ASSERT_EQ(sliderlab("sweep '" + SLIDERLAB_SOURCE_DIR +
+                      "/scenarios/thesis/4_1_step.ini' --grid observer.k=1:20:5 --grid "
+                      "observer.mu=1,1.5 --scenario.duration=1 -q --no-plot --shard 1/2 --out '" +
+                      (dir_ / "shard1").string() + "'")
+                .exit_code,
+            0);
+  const testing::CommandResult merged = sliderlab(
+      "merge" + shard_dirs({0, 1}) + " --no-plot --out '" + (dir_ / "merged").string() + "'");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(testing::line_count(dir_ / "merged/sweep.csv"), 11u);
+}
+
 TEST_F(MergeCommand, AMissingOrDuplicatedShardIsAnErrorAndWritesNothing) {
   for (int i = 0; i < 3; ++i)
     ASSERT_EQ(sweep(dir_ / ("shard" + std::to_string(i)), std::to_string(i) + "/3").exit_code, 0);
