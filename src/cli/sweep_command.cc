@@ -21,6 +21,7 @@
 #include "sweep/sweep_outputs.h"
 #include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
+#include "util/interrupt.h"
 #include "util/progress.h"
 
 namespace sliderlab::cli {
@@ -232,12 +233,23 @@ int sweep_main(const std::vector<std::string>& args) {
         return sweep::PointOutcome{sweep::row_line(point, plan.grid.point(point), metrics),
                                    metrics.diverged};
       };
+      size_t written = *done;
       const auto deliver = [&](size_t, sweep::PointOutcome&& outcome) {
         writer.append(outcome.row);
+        ++written;
         progress.advance(1, outcome.diverged ? 1 : 0);
       };
-      sweep::run_rows(*done, rows, {.jobs = plan.jobs, .heartbeat = [&] { progress.update(); }},
-                      evaluate, deliver);
+      try {
+        sweep::run_rows(*done, rows, {.jobs = plan.jobs, .heartbeat = [&] { progress.update(); }},
+                        evaluate, deliver);
+      } catch (const util::Interrupted&) {
+        // say how to go on before the guarded entry reports the stop
+        progress.finish();
+        std::cerr << "sliderlab sweep: " << written << " of " << rows << " rows kept in "
+                  << (out / "sweep.csv.partial").string()
+                  << "; the same command with --resume continues\n";
+        throw;
+      }
       progress.finish();
       writer.finish(out / "sweep.csv");
     }
