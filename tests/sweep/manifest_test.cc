@@ -3,6 +3,7 @@
 #include "sweep/manifest.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -38,7 +39,8 @@ TEST(Manifest, ReadsBackAsWrittenAndStatesTheShardsPoints) {
   EXPECT_NE(json.find("\"first\": 1"), std::string::npos) << json;
   EXPECT_NE(json.find("\"stride\": 4"), std::string::npos) << json;
   EXPECT_NE(json.find("\"count\": 2\n"), std::string::npos) << json;
-  const fs::path path = fs::temp_directory_path() / "sliderlab_manifest_test.json";
+  const fs::path path = fs::temp_directory_path() /
+                        ("sliderlab_manifest_test_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << json;
   const Manifest back = read_manifest(path);
   fs::remove(path);
@@ -67,7 +69,8 @@ TEST(Manifest, NamesTheFirstFieldThatDiffers) {
 }
 
 TEST(Manifest, AMissingOrForeignFileIsBadInput) {
-  const fs::path path = fs::temp_directory_path() / "sliderlab_manifest_foreign.json";
+  const fs::path path = fs::temp_directory_path() /
+                        ("sliderlab_manifest_foreign_" + std::to_string(::getpid()) + ".json");
   EXPECT_THROW(read_manifest(path), SweepInputError);
   std::ofstream(path) << "{\"iae\": 1}";
   EXPECT_THROW(read_manifest(path), SweepInputError);

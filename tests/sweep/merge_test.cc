@@ -3,6 +3,7 @@
 #include "sweep/merge.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -27,7 +28,8 @@ class MergeTest : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("sliderlab_merge_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     grid_ = {{"a.x", {"1", "2", "3", "4", "5", "6", "7"}}};
     whole_ = folder("whole", {0, 1});

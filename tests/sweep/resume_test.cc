@@ -3,6 +3,7 @@
 #include "sweep/resume.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -20,8 +21,8 @@ class ResumeTest : public ::testing::Test {
   void SetUp() override {
     path_ = fs::temp_directory_path() /
             ("sliderlab_resume_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-             ".csv.partial");
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()) + ".csv.partial");
   }
   void TearDown() override { fs::remove(path_); }
   void write(const std::string& text) { std::ofstream(path_, std::ios::binary) << text; }
