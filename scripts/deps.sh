@@ -9,7 +9,7 @@ packages=(
   ffmpeg gnuplot-nox clang-format ccache
   # sweeps at scale: a single-node Slurm cluster for the tests, GNU parallel
   slurm-wlm munge parallel
-  # scripts/bench_start.sh
+  # GNU time and hyperfine, for the bench scripts
   hyperfine time
 )
 missing=()

@@ -7,6 +7,7 @@
 #include "cli/runs.h"
 #include "report/plot.h"
 #include "scenario/cases.h"
+#include "util/progress.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
@@ -87,6 +88,7 @@ int compare_main(const std::vector<std::string>& args) {
     for (const Run& run : runs)
       overlays.emplace_back(run.name, run.scenario.observer_enabled, tracked_signal(run.scenario),
                             plot_axis(runs));
+  util::Progress progress("compare", runs.size(), "cases", {.quiet = options.quiet});
   std::vector<std::vector<std::string>> labels;
   for (size_t i = 0; i < runs.size(); ++i) {
     Run& run = runs[i];
@@ -96,7 +98,9 @@ int compare_main(const std::vector<std::string>& args) {
                .overlay = overlays.empty() ? nullptr : &overlays[i]});
     if (!options.quiet) print_summary(run, out / run.name);
     labels.push_back({run.name});
+    progress.advance(1, run.metrics.diverged ? 1 : 0);
   }
+  progress.finish();
   const std::string markdown = write_table(out, "comparison", {"case"}, labels, runs);
   plot_comparison(runs, overlays, out);
   if (!options.quiet) std::cout << "\n" << markdown;

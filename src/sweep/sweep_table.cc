@@ -1,0 +1,151 @@
+#include "sweep/sweep_table.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <variant>
+
+#include "sweep/sweep_error.h"
+#include "util/decimal.h"
+
+namespace sliderlab::sweep {
+namespace {
+
+// a number cell at four significant digits, anything else as it is
+std::string readable(const std::string& cell) {
+  char* end = nullptr;
+  const double x = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0') return cell.empty() ? "-" : cell;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+}  // namespace
+
+namespace {
+
+using report::Metrics;
+using Field = std::variant<double Metrics::*, std::optional<double> Metrics::*, bool Metrics::*,
+                           std::optional<bool> Metrics::*>;
+
+// every metric a sweep keeps, in CSV order; diverged last
+const std::array<std::pair<const char*, Field>, 21> kColumns = {{
+    {"iae", &Metrics::iae},
+    {"ise", &Metrics::ise},
+    {"settling_time_2pct", &Metrics::settling_time_2pct},
+    {"overshoot_pct", &Metrics::overshoot_pct},
+    {"steady_state_error", &Metrics::steady_state_error},
+    {"max_tail_error", &Metrics::max_tail_error},
+    {"steady_state_error_delayed", &Metrics::steady_state_error_delayed},
+    {"final_error", &Metrics::final_error},
+    {"settled", &Metrics::settled},
+    {"tail_error_pp", &Metrics::tail_error_pp},
+    {"tail_velocity_pp", &Metrics::tail_velocity_pp},
+    {"tail_u_pp", &Metrics::tail_u_pp},
+    {"tail_f_hat_pp", &Metrics::tail_f_hat_pp},
+    {"tail_error_frequency_hz", &Metrics::tail_error_frequency_hz},
+    {"u_rms", &Metrics::u_rms},
+    {"u_peak", &Metrics::u_peak},
+    {"u_total_variation", &Metrics::u_total_variation},
+    {"breakaway_force", &Metrics::breakaway_force},
+    {"peak_applied_force", &Metrics::peak_applied_force},
+    {"stalled", &Metrics::stalled},
+    {"diverged", &Metrics::diverged},
+}};
+
+// one cell: a shortest decimal, true/false, or nothing for an empty optional
+struct AppendCell {
+  std::string& line;
+  const Metrics& m;
+  void operator()(double Metrics::*f) const { util::append_shortest_decimal(line, m.*f); }
+  void operator()(std::optional<double> Metrics::*f) const {
+    if (m.*f) util::append_shortest_decimal(line, *(m.*f));
+  }
+  void operator()(bool Metrics::*f) const { line += m.*f ? "true" : "false"; }
+  void operator()(std::optional<bool> Metrics::*f) const {
+    if (m.*f) line += *(m.*f) ? "true" : "false";
+  }
+};
+
+}  // namespace
+
+const std::vector<std::string>& metric_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names;
+    for (const auto& [name, field] : kColumns) names.push_back(name);
+    return names;
+  }();
+  return columns;
+}
+
+std::string header_line(const std::vector<std::string>& keys) {
+  std::string line = "point";
+  for (const std::string& key : keys) line += "," + key;
+  for (const std::string& column : metric_columns()) line += "," + column;
+  return line + "\n";
+}
+
+std::string row_line(size_t point, const std::vector<std::string>& values, const Metrics& m) {
+  std::string line = std::to_string(point);
+  for (const std::string& value : values) line += "," + value;
+  for (const auto& [name, field] : kColumns) {
+    line += ',';
+    std::visit(AppendCell{line, m}, field);
+  }
+  return line + "\n";
+}
+
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t at = line.find(',', start);
+    cells.push_back(line.substr(start, at - start));
+    if (at == std::string::npos) return cells;
+    start = at + 1;
+  }
+}
+
+CsvReader::CsvReader(const std::filesystem::path& csv) : in_(csv, std::ios::binary) {
+  if (!in_ || !std::getline(in_, line_)) throw std::runtime_error(csv.string() + ": cannot read");
+  header_ = split_cells(line_);
+}
+
+size_t CsvReader::column(const std::string& name) const {
+  for (size_t i = 0; i < header_.size(); ++i)
+    if (header_[i] == name) return i;
+  throw SweepInputError("no column '" + name + "' in the sweep's CSV");
+}
+
+bool CsvReader::next(std::vector<std::string>& cells) {
+  if (!std::getline(in_, line_) || in_.eof()) return false;
+  cells = split_cells(line_);
+  return true;
+}
+
+size_t label_columns(const std::vector<std::string>& header) {
+  return header.size() - std::min(header.size(), metric_columns().size());
+}
+
+std::string markdown_head(const std::string& title, const std::vector<std::string>& header) {
+  std::string out = "# " + title + "\n\n|";
+  std::string rule = "|";
+  for (const std::string& column : header) {
+    out += " " + column + " |";
+    rule += "---|";
+  }
+  return out + "\n" + rule + "\n";
+}
+
+std::string markdown_row(const std::vector<std::string>& header,
+                         const std::vector<std::string>& cells) {
+  const size_t labels = label_columns(header);
+  std::string out = "|";
+  for (size_t i = 0; i < cells.size(); ++i)
+    out += " " + (i < labels ? cells[i] : readable(cells[i])) + " |";
+  return out + "\n";
+}
+
+}  // namespace sliderlab::sweep
