@@ -13,12 +13,14 @@
 #include "cli/analyze_bode.h"
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "control/frequency_response.h"
 #include "control/stability_verdict.h"
 #include "report/plot.h"
 #include "scenario/loop_models.h"
 #include "scenario/scenario.h"
 #include "util/atomic_file.h"
+#include "util/work_limits.h"
 
 namespace sliderlab::cli {
 
@@ -31,7 +33,7 @@ namespace {
 
 struct Options {
   std::string scenario;
-  std::string out;
+  std::optional<std::string> out;  // --out, else the default folder
   bool plot = true;
   bool json = false;
   bool help = false;
@@ -43,7 +45,8 @@ po::options_description command_options() {
   d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
                                          "output folder (default out/<scenario.name>-analysis)")(
       "no-plot", po::bool_switch(), "skip the gnuplot Nyquist and Bode figures")(
-      "json", po::bool_switch(), "print one JSON object per loop instead of text");
+      "json", po::bool_switch(), "print one JSON object per loop instead of text")(
+      "force", po::bool_switch(), "allow 100 times the usual ticks, delays and frequency points");
   return d;
 }
 
@@ -61,6 +64,7 @@ Options parse(const std::vector<std::string>& args) {
   if (vm.count("out")) o.out = vm["out"].as<std::string>();
   o.plot = !vm["no-plot"].as<bool>();
   o.json = vm["json"].as<bool>();
+  if (vm["force"].as<bool>()) util::lift_work_limits();
   return o;
 }
 
@@ -264,6 +268,9 @@ int analyze_main(const std::vector<std::string>& args) {
   scenario::LoadOptions load;
   load.command_line = options.scenario_args;
   const scenario::Scenario s = scenario::load(options.scenario, load);
+  OutputFolder folder(options.out ? fs::path(*options.out)
+                                  : default_output_folder(s.name, "-analysis"));
+  const fs::path& dir = folder.path();
   std::vector<LoopReport> reports;
   std::vector<BodeLoop> bode;  // computed before anything is written
   try {
@@ -293,10 +300,8 @@ int analyze_main(const std::vector<std::string>& args) {
          << reports.back().analysis.model.name << " loop)\n";
   }
 
-  const fs::path dir =
-      options.out.empty() ? fs::path("out") / (s.name + "-analysis") : fs::path(options.out);
   try {
-    fs::create_directories(dir);
+    folder.open();
     std::vector<std::pair<std::string, fs::path>> curves;
     for (const LoopReport& r : reports) {
       const fs::path csv = dir / ("nyquist_" + r.analysis.model.name + ".csv");
@@ -327,6 +332,7 @@ int analyze_main(const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     throw std::runtime_error(dir.string() + ": " + e.what());
   }
+  folder.commit();
   std::cout << text.str();
   if (!options.json) std::cout << "wrote " << dir.string() << "/\n";
   return kExitOk;

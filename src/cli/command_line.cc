@@ -17,6 +17,28 @@ std::string stray_word_message(const std::vector<std::string>& args, const std::
                     : ": write a scenario key as --section.key=value");
 }
 
+// "--ou": an option of this command written short (options are never guessed), a
+// misspelt one, or a scenario key without its section
+void reject_unknown_options(const std::vector<std::string>& words,
+                            const po::options_description& options) {
+  for (const std::string& word : words) {
+    if (word.size() < 2 || word[0] != '-') continue;
+    const std::string name = word.substr(0, word.find('='));
+    const std::string bare = name.substr(name.find_first_not_of('-'));
+    if (name.rfind("--", 0) == 0 && bare.find('.') != std::string::npos) continue;  // a key
+    std::string matches;
+    for (const auto& option : options.options()) {
+      const std::string& full = option->long_name();
+      if (!bare.empty() && full.rfind(bare, 0) == 0)
+        matches += (matches.empty() ? "" : " or ") + ("--" + full);
+    }
+    const std::string shown = name.size() > 40 ? name.substr(0, 40) + "..." : name;
+    throw UsageError("command line: unknown option '" + shown + "'" +
+                     (matches.empty() ? " (see --help; a scenario key is --section.key=value)"
+                                      : ": options are written in full, e.g. " + matches));
+  }
+}
+
 }  // namespace
 
 CommandLine parse_command_line(const std::vector<std::string>& args,
@@ -32,8 +54,14 @@ CommandLine parse_command_line(const std::vector<std::string>& args,
   parser.options(all)
       .positional(positional)
       .style(po::command_line_style::default_style & ~po::command_line_style::allow_guessing);
-  if (!files_only) parser.allow_unregistered();
+  parser.allow_unregistered();
   const po::parsed_options parsed = parser.run();
+  const std::vector<std::string> unregistered =
+      po::collect_unrecognized(parsed.options, po::exclude_positional);
+  reject_unknown_options(unregistered, options);
+  if (files_only && !unregistered.empty())
+    throw UsageError("command line: unexpected argument '" + unregistered.front() +
+                     "' (this command takes folders and its options only)");
   CommandLine line;
   po::store(parsed, line.options);
   po::notify(line.options);
@@ -41,7 +69,7 @@ CommandLine parse_command_line(const std::vector<std::string>& args,
   if (!line.files.empty()) line.file = line.files.front();
   if (files_only) return line;
   if (line.files.size() > 1) throw UsageError(stray_word_message(args, line.files[1]));
-  line.scenario_keys = po::collect_unrecognized(parsed.options, po::exclude_positional);
+  line.scenario_keys = unregistered;
   return line;
 }
 

@@ -4,6 +4,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "cli/runs.h"
 #include "report/plot.h"
 #include "scenario/cases.h"
@@ -81,8 +82,10 @@ int compare_main(const std::vector<std::string>& args) {
          scenario::load(options.scenario, scenario::with_case(load_options(options), *c)),
          {},
          {}});
-  const fs::path out = prepare_output(kCompare, options, runs);
+  OutputFolder folder(prepare_output(kCompare, options, runs));
+  const fs::path& out = folder.path();
   simulate_all(runs);
+  folder.open();
   std::vector<std::vector<std::string>> labels;
   for (const Run& run : runs) {
     write_run(run, out / run.name, options.plot);
@@ -93,6 +96,7 @@ int compare_main(const std::vector<std::string>& args) {
   if (options.plot) plot_comparison(runs, out);
   if (!options.quiet) std::cout << "\n" << markdown;
   render_runs(runs, options);
+  folder.commit();
   return exit_code(runs);
 }
 

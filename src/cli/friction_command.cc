@@ -1,17 +1,20 @@
 #include "cli/friction_command.h"
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "friction/curve.h"
 #include "friction/registry.h"
 #include "report/curve_csv.h"
 #include "report/plot.h"
 #include "scenario/scenario.h"
+#include "util/work_limits.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
@@ -19,9 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// a curve of this many speeds is far finer than any plot shows (16 bytes a point)
+constexpr int kMaxCurvePoints = 100000;
+
 struct Options {
   std::string rig;
-  std::string out;
+  std::optional<std::string> out;  // --out, else the default folder
   double v_max = 2.0;
   double v_min = 0;  // 0: from the model's velocity scale
   int points = 401;
@@ -83,7 +89,8 @@ int friction_main(const std::vector<std::string>& args) {
       "points", po::value<int>(&o.points)->default_value(401),
       "speeds of the sweep, half of each sign, log-spaced in |v|")(
       "log-v", po::bool_switch(), "plot against a log |v| axis, one line per sign")(
-      "no-plot", po::bool_switch(), "skip friction.png");
+      "no-plot", po::bool_switch(), "skip friction.png")("force", po::bool_switch(),
+                                                         "allow more --points than the limit");
   scenario::Scenario rig;
   {
     const CommandLine line = parse_command_line(args, d);
@@ -98,10 +105,15 @@ int friction_main(const std::vector<std::string>& args) {
       return kExitOk;
     }
     if (!line.file) throw UsageError("missing RIG.ini (see --help)");
-    if (!(o.v_max > 0)) throw UsageError("command line: --v-max: must be > 0");
+    if (!(o.v_max > 0 && std::isfinite(o.v_max)))
+      throw UsageError("command line: --v-max: must be finite and > 0");
     if (o.points < 2) throw UsageError("command line: --points: must be >= 2");
+    if (o.points > kMaxCurvePoints && !vm["force"].as<bool>())
+      throw UsageError("command line: --points: at most " + std::to_string(kMaxCurvePoints) +
+                       " (add --force for more)");
     if (vm.count("v-min") && !(o.v_min > 0 && o.v_min < o.v_max))
       throw UsageError("command line: --v-min: must be > 0 and below --v-max");
+    if (vm["force"].as<bool>()) util::lift_work_limits();
     o.rig = *line.file;
     if (vm.count("out")) o.out = vm["out"].as<std::string>();
     o.plot = !vm["no-plot"].as<bool>();
@@ -110,10 +122,9 @@ int friction_main(const std::vector<std::string>& args) {
     load.command_line = line.scenario_keys;
     rig = scenario::load(o.rig, load);
   }
-  const fs::path out = o.out.empty()
-                           ? fs::path("out") / (fs::path(o.rig).stem().string() + "-friction")
-                           : fs::path(o.out);
-  fs::create_directories(out);
+  OutputFolder folder(o.out ? fs::path(*o.out)
+                            : default_output_folder(fs::path(o.rig).stem().string(), "-friction"));
+  const fs::path& out = folder.path();
   const auto model = scenario::make_friction_model(rig, friction::ZeroSpeedMode::naive);
   friction::CurveOptions curve_options;
   curve_options.v_max = o.v_max;
@@ -121,14 +132,17 @@ int friction_main(const std::vector<std::string>& args) {
   curve_options.v_min = o.v_min;
   curve_options.velocity_scale = velocity_scale(rig);
   const double v_min = friction::curve_v_min(curve_options);
-  report::write_curve_csv(out / "curve.csv", friction::steady_state_curve(*model, curve_options));
+  const auto curve = friction::steady_state_curve(*model, curve_options);
   // a dynamic model has a pre-sliding regime to show
   const bool dynamic = model->presliding_length(0.0) > 0;
+  folder.open();
+  report::write_curve_csv(out / "curve.csv", curve);
   if (dynamic)
     report::write_hysteresis_csv(out / "hysteresis.csv", friction::presliding_hysteresis(*model));
   if (o.plot && report::plotting_available())
     plot_friction(out, rig.friction_model + " friction of " + fs::path(o.rig).filename().string(),
                   dynamic, o.log_v);
+  folder.commit();
   std::cout << rig.friction_model << " friction: " << 2 * (o.points / 2) << " speeds, |v| from "
             << v_min << " to " << o.v_max << " m/s (log-spaced)"
             << (dynamic ? ", pre-sliding loop" : "") << " -> " << out.string() << "\n";

@@ -2,6 +2,7 @@
 
 #include <boost/program_options/errors.hpp>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <new>
 
@@ -12,15 +13,39 @@
 
 namespace sliderlab::cli {
 
+namespace {
+constexpr size_t kMaxWord = 80;
+}  // namespace
+
 std::string one_line(std::string_view command, std::string_view message) {
   const std::string prefix = std::string(command) + ": ";
   if (message.substr(0, prefix.size()) == prefix) message.remove_prefix(prefix.size());
   while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
     message.remove_suffix(1);
-  std::string line(message);
+  std::string line;
+  // a value of 10^5 characters helps no one: a long word keeps its start and its length
+  size_t word = 0;
+  for (size_t i = 0; i <= message.size(); ++i) {
+    if (i < message.size() && message[i] != ' ' && message[i] != '\n' && message[i] != '\r')
+      continue;
+    const std::string_view w = message.substr(word, i - word);
+    line += w.size() <= kMaxWord ? std::string(w)
+                                 : std::string(w.substr(0, kMaxWord - 20)) + "...(" +
+                                       std::to_string(w.size()) + " characters)";
+    if (i < message.size()) line += ' ';
+    word = i + 1;
+  }
   for (char& c : line)
-    if (c == '\n' || c == '\r') c = ' ';
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   return line.empty() ? "failed without a message" : line;
+}
+
+int checked_stdout(std::string_view command, int code) {
+  std::cout.flush();
+  if (std::cout.good() && std::fflush(stdout) == 0 && !std::ferror(stdout)) return code;
+  std::cerr << "sliderlab" << (command.empty() ? "" : " ") << command
+            << ": cannot write to standard output\n";
+  return code == kExitOk ? kExitFailure : code;
 }
 
 namespace {
@@ -60,7 +85,7 @@ int run_guarded(std::string_view command, const CommandMain& command_main,
     return 128 + signal_number;
   };
   try {
-    return command_main(args);
+    return checked_stdout(command, command_main(args));
   } catch (const util::Interrupted& e) {
     return stopped(e.signal_number());
   } catch (...) {

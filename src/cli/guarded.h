@@ -27,7 +27,12 @@ int run_guarded(std::string_view command, const CommandMain& command_main,
                 const std::vector<std::string>& args);
 
 // The one-line form of an exception's message: a leading "COMMAND: " already naming the
-// command is dropped, and line breaks become spaces.
+// command is dropped, line breaks become spaces, other control characters '?', and a
+// word over 80 characters is cut to its start and its length.
 std::string one_line(std::string_view command, std::string_view message);
+
+// code, once everything printed has reached standard output; else (a full disk, a closed
+// pipe) a one-line error and exit 1.
+int checked_stdout(std::string_view command, int code);
 
 }  // namespace sliderlab::cli

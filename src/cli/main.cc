@@ -59,17 +59,18 @@ int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     print_help();
-    return argc < 2 ? kExitBadInput : kExitOk;
+    return checked_stdout("", argc < 2 ? kExitBadInput : kExitOk);
   }
   if (!std::strcmp(argv[1], "--version")) {
     std::cout << "sliderlab " << SLIDERLAB_VERSION << "\n";
-    return kExitOk;
+    return checked_stdout("", kExitOk);
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   sliderlab::util::install_interrupt_handlers();
   for (const Command& c : kCommands)
     if (command == c.name) return run_guarded(c.name, c.main, args);
-  std::cerr << "sliderlab: unknown command '" << command << "' (see sliderlab --help)\n";
+  std::cerr << "sliderlab: unknown command '" << one_line("", command)
+            << "' (see sliderlab --help)\n";
   return kExitBadInput;
 }

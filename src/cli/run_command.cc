@@ -1,6 +1,7 @@
 #include "cli/run_command.h"
 
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "cli/runs.h"
 
 namespace sliderlab::cli {
@@ -20,11 +21,14 @@ int run_main(const std::vector<std::string>& args) {
   if (!parsed) return kExitOk;
   RunsOptions& options = parsed->options;
   std::vector<Run> runs = {{"", scenario::load(options.scenario, load_options(options)), {}, {}}};
-  const std::filesystem::path out = prepare_output(kRun, options, runs);
+  OutputFolder folder(prepare_output(kRun, options, runs));
+  const std::filesystem::path& out = folder.path();
   simulate_all(runs);
+  folder.open();
   write_run(runs.front(), out, options.plot);
-  if (!options.quiet) print_summary(runs.front(), out);
   render_runs(runs, options);
+  folder.commit();
+  if (!options.quiet) print_summary(runs.front(), out);
   return exit_code(runs);
 }
 

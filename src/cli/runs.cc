@@ -5,11 +5,13 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "report/comparison.h"
 #include "report/plot.h"
 #include "scenario/describe.h"
 #include "scenario/unused.h"
 #include "util/atomic_file.h"
+#include "util/work_limits.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
@@ -54,7 +56,8 @@ po::options_description runs_options(const RunsCommand& command) {
   const std::string out_default =
       "output folder (default out/<scenario.name>" + command.folder_suffix + ")";
   d.add_options()("help,h", "this help")("out,o", po::value<std::string>(), out_default.c_str())(
-      "quiet,q", po::bool_switch(), "print nothing but errors");
+      "quiet,q", po::bool_switch(), "print nothing but errors")(
+      "force", po::bool_switch(), "allow 100 times the usual ticks and delay slots");
   if (command.shows_runs)
     d.add_options()("render", po::bool_switch(),
                     "render the run to PNG frames and an mp4 in OUT/render at the end")(
@@ -81,8 +84,10 @@ std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
   o.scenario_keys = line.scenario_keys;
   if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
   o.scenario = *line.file;
-  if (vm.count("out")) o.out = vm["out"].as<std::string>();
+  o.out_given = vm.count("out") > 0;
+  if (o.out_given) o.out = vm["out"].as<std::string>();
   o.quiet = vm["quiet"].as<bool>();
+  if (vm["force"].as<bool>()) util::lift_work_limits();
   if (command.shows_runs) {
     o.render = vm["render"].as<bool>();
 #ifdef SLIDERLAB_HAVE_RENDER
@@ -109,7 +114,8 @@ fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
                         const std::vector<Run>& runs) {
   const scenario::Scenario& first = runs.front().scenario;
   const fs::path out =
-      options.out.empty() ? fs::path("out") / (first.name + command.folder_suffix) : options.out;
+      options.out_given ? options.out : default_output_folder(first.name, command.folder_suffix);
+  check_output_folder(out);
   // designs are checked while loading; building here catches the rest before any output
   for (const Run& run : runs) scenario::build_simulation(run.scenario);
   warn_unused(runs);

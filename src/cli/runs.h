@@ -37,7 +37,8 @@ struct RunsCommand {
 struct RunsOptions {
   std::string scenario;                    // SCENARIO.ini
   std::vector<std::string> scenario_keys;  // --section.key=value
-  std::filesystem::path out;               // empty: the command's default folder
+  std::filesystem::path out;               // with out_given; else the command's default
+  bool out_given = false;                  // --out, even an empty one (refused)
   bool quiet = false;
   bool plot = true;     // gnuplot figures (with gnuplot on PATH)
   bool render = false;  // frames and an mp4 in OUT/render

@@ -5,6 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "cli/runs.h"
 
 namespace sliderlab::cli {
@@ -89,11 +90,14 @@ int sweep_main(const std::vector<std::string>& args) {
     for (size_t a = 0; a < grid.size(); ++a) load.overrides.emplace_back(columns[a], points[i][a]);
     runs.push_back({point_name(i), scenario::load(options.scenario, load), {}, {}});
   }
-  const std::filesystem::path out = prepare_output(kSweep, options, runs);
+  OutputFolder folder(prepare_output(kSweep, options, runs));
+  const std::filesystem::path& out = folder.path();
   simulate_all(runs);
+  folder.open();
   if (traces)
     for (const Run& run : runs) write_run(run, out / run.name, false);
   const std::string markdown = write_table(out, "sweep", columns, points, runs);
+  folder.commit();
   if (!options.quiet) std::cout << markdown;
   return exit_code(runs);
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "control/taylor_series.h"
+#include "util/decimal.h"
 #include "util/field_error.h"
 
 namespace sliderlab::control {
@@ -21,6 +22,11 @@ using Complex = std::complex<double>;
 constexpr double kMinReciprocalCondition = 1e-12;
 // a solved design whose residuals exceed this (relative) is rejected rather than returned
 constexpr double kMaxResidual = 1e-8;
+// the range of K (1/s) and wd (rad/s) the design's polynomial arithmetic stays exact in
+constexpr double kMinPole = 1e-6;
+constexpr double kMaxPole = 1e6;
+// e^{-K Td} is still a normal double
+constexpr double kMaxDelayPoles = 700;
 
 using util::FieldError;
 
@@ -103,13 +109,27 @@ void validate_spec(const LoopDesignSpec& spec) {
   require_finite(spec.K, "K");
   require_finite(spec.delay, "delay");
   if (spec.K <= 0) throw FieldError("K", "K must be > 0");
+  // outside these the polynomial arithmetic underflows or overflows a double
+  if (spec.K < kMinPole || spec.K > kMaxPole)
+    throw FieldError("K", "K = " + util::shortest_decimal(spec.K) + " 1/s is outside [" +
+                              util::shortest_decimal(kMinPole) + ", " +
+                              util::shortest_decimal(kMaxPole) + "] 1/s");
   if (spec.delay < 0) throw FieldError("delay", "delay must be >= 0");
+  if (spec.delay * spec.K > kMaxDelayPoles)
+    throw FieldError("delay",
+                     "delay = " + util::shortest_decimal(spec.delay) + " s is too long for K = " +
+                         util::shortest_decimal(spec.K) + " 1/s: K Td must be at most " +
+                         util::shortest_decimal(kMaxDelayPoles) + " (e^{-K Td} underflows)");
   for (size_t i = 0; i < spec.q_denominator.size(); ++i)
     require_finite(spec.q_denominator[i], free_pole_name(i));
   if (spec.objective.reject_sine_frequency) {
     const double wd = *spec.objective.reject_sine_frequency;
     require_finite(wd, "wd");
     if (wd <= 0) throw FieldError("wd", "wd must be > 0");
+    if (wd < kMinPole || wd > kMaxPole)
+      throw FieldError("wd", "wd = " + util::shortest_decimal(wd) + " rad/s is outside [" +
+                                 util::shortest_decimal(kMinPole) + ", " +
+                                 util::shortest_decimal(kMaxPole) + "] rad/s");
   }
 }
 

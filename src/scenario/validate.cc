@@ -7,13 +7,24 @@
 #include "scenario/build.h"
 #include "util/decimal.h"
 #include "util/field_error.h"
+#include "util/work_limits.h"
 
 namespace sliderlab::scenario {
 
 namespace {
 
-void require_whole_ticks(double seconds, double dt, const Sources& sources,
+// a delay's ticks are slots of a delay line: counted in double first, so a huge value is
+// an error and never a wrapped integer
+void require_delay_ticks(double seconds, double dt, const Sources& sources,
                          const std::string& key) {
+  sources.require(std::isfinite(seconds) && seconds >= 0, key,
+                  "must be finite and >= 0 (got " + util::shortest_decimal(seconds) + ")");
+  const double slots = util::work_limits().delay_slots;
+  sources.require(seconds / dt <= slots, key,
+                  util::shortest_decimal(seconds) + " s is " +
+                      util::shortest_decimal(seconds / dt) +
+                      " ticks of dt = " + util::shortest_decimal(dt) + " s; at most " +
+                      util::shortest_decimal(slots) + " (--force allows 100 times more)");
   const double ticks = seconds / dt;
   const double rounded = std::round(ticks);
   sources.require(std::abs(ticks - rounded) <= 1e-9 * std::max(1.0, ticks), key,
@@ -65,20 +76,23 @@ void validate_observer(const Scenario& s, const Sources& sources) {
 }  // namespace
 
 void validate(const Scenario& s, const Sources& src) {
-  src.require(s.duration > 0, "scenario.duration", "must be > 0");
-  src.require(s.dt > 0, "scenario.dt", "must be > 0");
+  src.require(s.duration > 0 && std::isfinite(s.duration), "scenario.duration",
+              "must be finite and > 0");
+  src.require(s.dt > 0 && std::isfinite(s.dt), "scenario.dt", "must be finite and > 0");
   src.require(s.dt <= s.duration, "scenario.dt", "must not exceed scenario.duration");
-  // the trace holds every tick in memory (about 100 bytes each)
-  src.require(s.duration / s.dt <= 1e7, "scenario.duration",
-              "more than 1e7 ticks of dt; shorten the run or raise dt");
+  const double max_ticks = util::work_limits().ticks;
+  src.require(
+      s.duration / s.dt <= max_ticks,
+      src.rank("scenario.dt") < src.rank("scenario.duration") ? "scenario.dt" : "scenario.duration",
+      util::shortest_decimal(s.duration) + " s at dt = " + util::shortest_decimal(s.dt) + " s is " +
+          util::shortest_decimal(s.duration / s.dt) + " ticks; at most " +
+          util::shortest_decimal(max_ticks) +
+          " (shorten the run, raise dt, or --force for 100 times more)");
   src.require(s.mass > 0, "plant.mass", "must be > 0 (got " + util::shortest_decimal(s.mass) + ")");
-  src.require(s.delay >= 0, "plant.delay",
-              "must be >= 0 (got " + util::shortest_decimal(s.delay) + ")");
-  require_whole_ticks(s.delay, s.dt, src, "plant.delay");
+  require_delay_ticks(s.delay, s.dt, src, "plant.delay");
   if (s.model_mass) src.require(*s.model_mass > 0, "controller.model_mass", "must be > 0");
   if (s.model_delay) {
-    src.require(*s.model_delay >= 0, "controller.model_delay", "must be >= 0");
-    require_whole_ticks(*s.model_delay, s.dt, src, "controller.model_delay");
+    require_delay_ticks(*s.model_delay, s.dt, src, "controller.model_delay");
   }
   validate_friction(s, src);
   validate_observer(s, src);
