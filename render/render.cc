@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -17,6 +19,7 @@
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "util/atomic_file.h"
+#include "util/interrupt.h"
 
 namespace sliderlab::render {
 namespace {
@@ -110,6 +113,28 @@ std::string seconds(double t) {
   return text;
 }
 
+// A run folder's trace, checked against the length its metrics.json states: a trace cut
+// at a line boundary reads as a valid, shorter run otherwise.
+report::Trace read_run_trace(const fs::path& trace_csv) {
+  report::Trace trace = report::read_trace_csv(trace_csv);
+  std::ifstream metrics(trace_csv.parent_path() / "metrics.json");
+  std::ostringstream text;
+  text << metrics.rdbuf();
+  static const std::regex duration_field(R"re("duration":\s*([0-9.eE+-]+))re");
+  std::smatch match;
+  const std::string json = text.str();
+  if (!metrics || trace.rows.size() < 2 || !std::regex_search(json, match, duration_field))
+    return trace;
+  const double dt = trace.rows[1].t - trace.rows[0].t;
+  const double stated = std::strtod(match[1].str().c_str(), nullptr);
+  const double rows = static_cast<double>(trace.rows.size());
+  if (std::abs(rows * dt - stated) > 0.5 * dt)
+    throw std::runtime_error(trace_csv.string() + ": " + std::to_string(trace.rows.size()) +
+                             " rows, but metrics.json states a run of " + seconds(stated) + " s, " +
+                             seconds(std::round(stated / dt)) + " rows: the trace is incomplete");
+  return trace;
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells(1);
   for (const char c : line)
@@ -149,7 +174,7 @@ std::vector<Lane> load_sweep(const fs::path& dir) {
     const size_t index = std::strtoul(name.c_str() + 6, nullptr, 10);
     if (keys < header.size() && index < rows.size() && rows[index].size() > keys)
       for (size_t k = 0; k < keys; ++k) label += " " + header[k] + "=" + rows[index][k];
-    lanes.push_back({label, report::read_trace_csv(dir / name / "trace.csv")});
+    lanes.push_back({label, read_run_trace(dir / name / "trace.csv")});
   }
   return lanes;
 }
@@ -183,8 +208,10 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
     // nothing to write: render only (used to time the renderer)
     FrameRenderer renderer(lanes, options);
     Image image;
-    for (int frame = 0; frame < renderer.timeline().frames; ++frame)
+    for (int frame = 0; frame < renderer.timeline().frames; ++frame) {
+      util::throw_if_interrupted();
       renderer.render_frame(frame, image);
+    }
     result.frames = renderer.timeline().frames;
     return result;
   }
@@ -201,6 +228,7 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
     FramePipeline pipeline(options.png ? staging.path() : fs::path(), video.get(),
                            png_thread_count());
     for (int frame = 0; frame < frames; ++frame) {
+      util::throw_if_interrupted();  // the pipeline's writers, ffmpeg and staging unwind
       Image& image = pipeline.next_buffer();
       renderer.render_frame(frame, image);
       pipeline.submit();
@@ -252,7 +280,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
   for (const fs::path& dir : dirs) {
     if (fs::is_regular_file(dir)) {
       // a trace file named directly: its folder names the lane
-      lanes.push_back({lane_label(fs::absolute(dir).parent_path()), report::read_trace_csv(dir)});
+      lanes.push_back({lane_label(fs::absolute(dir).parent_path()), read_run_trace(dir)});
       continue;
     }
     if (!fs::exists(dir / "trace.csv") && fs::exists(dir / "comparison.csv")) {
@@ -270,7 +298,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       const size_t before = lanes.size();
       for (const std::string& name : cases)
         if (fs::exists(dir / name / "trace.csv"))
-          lanes.push_back({name, report::read_trace_csv(dir / name / "trace.csv")});
+          lanes.push_back({name, read_run_trace(dir / name / "trace.csv")});
       if (lanes.size() == before)
         throw std::runtime_error((dir / "comparison.csv").string() +
                                  ": no case subdirectory holds a trace.csv");
@@ -282,7 +310,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       continue;
     }
     if (!fs::exists(dir)) throw std::runtime_error(dir.string() + ": no such directory");
-    lanes.push_back({lane_label(dir), report::read_trace_csv(dir / "trace.csv")});
+    lanes.push_back({lane_label(dir), read_run_trace(dir / "trace.csv")});
   }
   return lanes;
 }

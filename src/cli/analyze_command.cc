@@ -278,6 +278,8 @@ int analyze_main(const std::vector<std::string>& args) {
     for (const LoopReport& r : reports) bode.push_back(bode_loop(r.analysis));
   } catch (const scenario::ScenarioError&) {
     throw;
+  } catch (const control::FrequencyPointLimit& e) {
+    throw UsageError(options.scenario + ": " + e.what());
   } catch (const std::exception& e) {
     throw std::runtime_error(options.scenario + ": analysis failed: " + e.what());
   }

@@ -1,5 +1,6 @@
 #include "cli/compare_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/command_line.h"
@@ -55,6 +56,8 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values)
     if (!cases.back())
       throw UsageError("command line: --cases: unknown case '" + name + "' (" + known_case_names() +
                        ")");
+    if (std::find(cases.begin(), cases.end() - 1, cases.back()) != cases.end() - 1)
+      throw UsageError("command line: --cases: '" + name + "' is given twice");
   }
   return cases;
 }

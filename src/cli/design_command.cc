@@ -255,6 +255,8 @@ UsageError flag_error(const std::invalid_argument& e) {
 }
 
 DesignedLoop design_from_flags(const po::variables_map& vm) {
+  if (!vm.count("objective") && !vm.count("K") && !vm.count("delay"))
+    throw UsageError("missing SCENARIO.ini, or a design from --objective, --K and --delay");
   for (const char* required : {"objective", "K", "delay"})
     if (!vm.count(required)) throw UsageError(std::string("--") + required + " is required");
   if (vm.count("alpha5") && !vm.count("alpha4")) throw UsageError("--alpha5 needs --alpha4");

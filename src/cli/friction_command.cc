@@ -108,9 +108,10 @@ int friction_main(const std::vector<std::string>& args) {
     if (!(o.v_max > 0 && std::isfinite(o.v_max)))
       throw UsageError("command line: --v-max: must be finite and > 0");
     if (o.points < 2) throw UsageError("command line: --points: must be >= 2");
-    if (o.points > kMaxCurvePoints && !vm["force"].as<bool>())
+    const bool forced = vm["force"].as<bool>();
+    if (o.points > (forced ? 100 : 1) * kMaxCurvePoints)
       throw UsageError("command line: --points: at most " + std::to_string(kMaxCurvePoints) +
-                       " (add --force for more)");
+                       (forced ? "00 with --force" : " (--force allows 100 times more)"));
     if (vm.count("v-min") && !(o.v_min > 0 && o.v_min < o.v_max))
       throw UsageError("command line: --v-min: must be > 0 and below --v-max");
     if (vm["force"].as<bool>()) util::lift_work_limits();

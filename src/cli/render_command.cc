@@ -98,6 +98,8 @@ int render_main(const std::vector<std::string>& args) {
   options.png = !vm["no-png"].as<bool>();
   options.video = !vm["no-video"].as<bool>();
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
+  if (vm.count("out") && out.empty())
+    throw UsageError("command line: --out: empty; name a folder (or drop --out)");
   options.out_dir = out.empty() ? fs::path(line.files.front()) / "render" : fs::path(out);
 
   std::vector<render::Lane> lanes;

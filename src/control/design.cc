@@ -27,6 +27,8 @@ constexpr double kMinPole = 1e-6;
 constexpr double kMaxPole = 1e6;
 // e^{-K Td} is still a normal double
 constexpr double kMaxDelayPoles = 700;
+// the largest |alpha_i| of Q's denominator
+constexpr double kMaxFreeCoefficient = 1e12;
 
 using util::FieldError;
 
@@ -116,12 +118,17 @@ void validate_spec(const LoopDesignSpec& spec) {
                               util::shortest_decimal(kMaxPole) + "] 1/s");
   if (spec.delay < 0) throw FieldError("delay", "delay must be >= 0");
   if (spec.delay * spec.K > kMaxDelayPoles)
-    throw FieldError("delay",
-                     "delay = " + util::shortest_decimal(spec.delay) + " s is too long for K = " +
-                         util::shortest_decimal(spec.K) + " 1/s: K Td must be at most " +
-                         util::shortest_decimal(kMaxDelayPoles) + " (e^{-K Td} underflows)");
-  for (size_t i = 0; i < spec.q_denominator.size(); ++i)
-    require_finite(spec.q_denominator[i], free_pole_name(i));
+    throw FieldError("K", "K = " + util::shortest_decimal(spec.K) + " 1/s is too fast for Td = " +
+                              util::shortest_decimal(spec.delay) + " s: K Td must be at most " +
+                              util::shortest_decimal(kMaxDelayPoles) + " (e^{-K Td} underflows)");
+  for (size_t i = 0; i < spec.q_denominator.size(); ++i) {
+    const std::string name = free_pole_name(i);
+    require_finite(spec.q_denominator[i], name);
+    // beyond this Q's denominator has roots a double cannot tell apart from 0 or infinity
+    if (std::abs(spec.q_denominator[i]) > kMaxFreeCoefficient)
+      throw FieldError(name, name + " = " + util::shortest_decimal(spec.q_denominator[i]) +
+                                 " is beyond +-" + util::shortest_decimal(kMaxFreeCoefficient));
+  }
   if (spec.objective.reject_sine_frequency) {
     const double wd = *spec.objective.reject_sine_frequency;
     require_finite(wd, "wd");

@@ -7,6 +7,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "util/decimal.h"
+#include "util/interrupt.h"
+#include "util/work_limits.h"
+
 namespace sliderlab::control {
 
 namespace {
@@ -15,13 +19,36 @@ using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// counts the evaluations of one response against the work limit; a loop of huge gain or
+// delay would otherwise be refined for minutes and gigabytes
+class PointBudget {
+ public:
+  explicit PointBudget(const char* what) : what_(what) {}
+  void spend() {
+    if (static_cast<double>(++spent_) > util::work_limits().frequency_points)
+      throw FrequencyPointLimit(std::string(what_) + ": more than " +
+                                util::shortest_decimal(util::work_limits().frequency_points) +
+                                " frequency points (a very large loop gain or gain x delay); " +
+                                "lower the gains, or --force for 100 times more");
+    if ((spent_ & 0xfff) == 0) util::throw_if_interrupted();
+  }
+
+ private:
+  const char* what_;
+  unsigned long spent_ = 0;
+};
+
 }  // namespace
 
 std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_min,
                                         double omega_max, int points_per_decade) {
   if (!(omega_min > 0) || !(omega_max > omega_min))
     throw std::invalid_argument("nyquist_curve: need 0 < omega_min < omega_max");
-  const auto at = [&](double w) { return NyquistPoint{w, loop(cd(0.0, w))}; };
+  PointBudget budget("Nyquist curve");
+  const auto at = [&](double w) {
+    budget.spend();
+    return NyquistPoint{w, loop(cd(0.0, w))};
+  };
   const int count = std::max(
       2, static_cast<int>(std::ceil(std::log10(omega_max / omega_min) * points_per_decade)) + 1);
   std::vector<NyquistPoint> base;
@@ -80,7 +107,11 @@ std::vector<BodePoint> bode_response(const QuasiRational& loop, double omega_min
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
 
   const double widest = largest_delay(loop) > 0 ? kBodePhaseStep / largest_delay(loop) : kInf;
-  const auto L = [&](double w) { return loop(cd(0.0, w)); };
+  PointBudget budget("Bode response");
+  const auto L = [&](double w) {
+    budget.spend();
+    return loop(cd(0.0, w));
+  };
   cd previous = L(grid.front());
   // the branch nearest the low-frequency asymptote's -k 90 deg
   const double asymptote = -origin_order * kPi / 2;
@@ -133,7 +164,11 @@ FrequencyRange frequency_range(const QuasiRational& loop) {
 
 int clockwise_encirclements(const QuasiRational& loop, int origin_order,
                             const FrequencyRange& range) {
-  const auto F = [&](double w) { return 1.0 + loop(cd(0.0, w)); };
+  PointBudget budget("Nyquist encirclement count");
+  const auto F = [&](double w) {
+    budget.spend();
+    return 1.0 + loop(cd(0.0, w));
+  };
   const double start = range.omega_min;
   const int count = static_cast<int>(std::ceil(std::log10(range.omega_max / start) * 100)) + 1;
   const std::function<double(double, cd, double, cd, int)> change = [&](double a, cd fa, double b,

@@ -14,11 +14,18 @@
 #pragma once
 
 #include <complex>
+#include <stdexcept>
 #include <vector>
 
 #include "control/quasi_polynomial.h"
 
 namespace sliderlab::control {
+
+// What a response throws once it needs more points than util::work_limits() allows.
+class FrequencyPointLimit : public std::length_error {
+ public:
+  using std::length_error::length_error;
+};
 
 struct NyquistPoint {
   double omega = 0;  // rad/s

@@ -92,6 +92,20 @@ bool has_assignment(const std::string& text) {
   return false;
 }
 
+// muparser's stack grows with the nesting and its bytecode with the length: a coefficient
+// far beyond any formula a person writes is refused before it reaches the parser
+constexpr std::size_t kMaxExpressionLength = 4096;
+constexpr int kMaxExpressionDepth = 64;
+
+int nesting_depth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  for (const char c : text) {
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    deepest = std::max(deepest, depth);
+  }
+  return deepest;
+}
+
 bool is_blank(const std::string& text) {
   return text.find_first_not_of(" \t\r\n") == std::string::npos;
 }
@@ -110,8 +124,15 @@ double Coefficient::evaluate(double t) const {
 }
 
 Coefficient Coefficient::parse(const std::string& text) {
-  const auto quoted = "'" + text + "'";
   if (is_blank(text)) throw std::invalid_argument("empty value");
+  if (text.size() > kMaxExpressionLength)
+    throw std::invalid_argument("an expression of " + std::to_string(text.size()) +
+                                " characters; at most " + std::to_string(kMaxExpressionLength));
+  if (nesting_depth(text) > kMaxExpressionDepth)
+    throw std::invalid_argument("an expression nested " + std::to_string(nesting_depth(text)) +
+                                " parentheses deep; at most " +
+                                std::to_string(kMaxExpressionDepth));
+  const auto quoted = "'" + text + "'";
 
   // a plain number needs no parser
   double value = 0;
@@ -128,8 +149,9 @@ Coefficient Coefficient::parse(const std::string& text) {
 
   if (has_assignment(text))
     throw std::invalid_argument(quoted + ": assignment is not allowed in an expression of t");
-  auto expression = std::make_unique<Expression>(text);
+  std::unique_ptr<Expression> expression;
   try {
+    expression = std::make_unique<Expression>(text);
     // GetUsedVar() parses with unknown names collected instead of rejected
     for (const auto& [name, address] : expression->parser.GetUsedVar())
       if (name != "t")

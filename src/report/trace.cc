@@ -65,14 +65,17 @@ Trace read_trace_csv(const std::filesystem::path& path) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const auto header = split(line);
   const auto fields = row_fields();
+  for (size_t j = 0; j < header.size(); ++j)
+    for (size_t k = 0; k < j; ++k)
+      if (header[j] == header[k])
+        throw fail(1, "column '" + std::string(header[j]).substr(0, 40) + "' appears twice");
+  // every column: a trace without one would replay as if that signal were zero
   std::array<int, kTraceColumns.size()> column_of{};
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
     column_of[i] = -1;
     for (size_t j = 0; j < header.size(); ++j)
       if (header[j] == kTraceColumns[i]) column_of[i] = static_cast<int>(j);
-    // t, p and v are needed by every reader; the rest default to zero
-    if (column_of[i] < 0 && (kTraceColumns[i] == "t" || kTraceColumns[i] == "p"))
-      throw fail(1, "missing column '" + std::string(kTraceColumns[i]) + "'");
+    if (column_of[i] < 0) throw fail(1, "missing column '" + std::string(kTraceColumns[i]) + "'");
   }
   Trace trace;
   size_t line_number = 1;

@@ -159,13 +159,23 @@ po::parsed_options parse_source(const std::string& source, std::istream* file,
   }
 }
 
-// opens a file to parse; a folder opens as an empty stream, so it is refused by name
+// no scenario comes near this; /dev/zero or a huge log given by mistake must not be read
+constexpr std::uintmax_t kMaxFileBytes = 4 << 20;
+
+// opens a file to parse; a folder opens as an empty stream, so it is refused by name, and
+// a device or pipe could be endless, so only a regular file of a bounded size is read
 std::ifstream open_file(const std::filesystem::path& path, const std::string& what) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw ScenarioError(path.string() + ": is a folder, not a " + what + " file");
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status))
+    throw ScenarioError(printable(path.string()) + ": is a folder, not a " + what + " file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw ScenarioError(printable(path.string()) + ": is not a regular file, not a " + what +
+                        " file");
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, error) > kMaxFileBytes)
+    throw ScenarioError(printable(path.string()) + ": larger than 4 MiB, not a " + what + " file");
   std::ifstream in(path);
-  if (!in) throw ScenarioError(path.string() + ": cannot open " + what + " file");
+  if (!in) throw ScenarioError(printable(path.string()) + ": cannot open " + what + " file");
   return in;
 }
 

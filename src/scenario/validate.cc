@@ -13,6 +13,8 @@ namespace sliderlab::scenario {
 
 namespace {
 
+constexpr double kMaxBaselineGain = 1e9;
+
 // a delay's ticks are slots of a delay line: counted in double first, so a huge value is
 // an error and never a wrapped integer
 void require_delay_ticks(double seconds, double dt, const Sources& sources,
@@ -96,6 +98,16 @@ void validate(const Scenario& s, const Sources& src) {
   }
   validate_friction(s, src);
   validate_observer(s, src);
+  if (s.controller_type == ControllerType::p_p || s.controller_type == ControllerType::pi_pi)
+    for (const auto& [section, loop] : {std::pair{"velocity_loop", &s.velocity_loop},
+                                        std::pair{"position_loop", &s.position_loop}}) {
+      const std::string prefix = section;
+      // a negative gain is positive feedback; beyond 1e9 no frequency analysis is meaningful
+      src.require(loop->P > 0 && loop->P <= kMaxBaselineGain, prefix + ".P",
+                  "must be > 0 and at most 1e9 (got " + util::shortest_decimal(loop->P) + ")");
+      src.require(loop->I >= 0 && loop->I <= kMaxBaselineGain, prefix + ".I",
+                  "must be >= 0 and at most 1e9 (got " + util::shortest_decimal(loop->I) + ")");
+    }
   src.require(s.velocity_loop.K > 0, "velocity_loop.K", "must be > 0");
   src.require(s.position_loop.K > 0, "position_loop.K", "must be > 0");
   if (s.controller_type == ControllerType::smith) design_loops(s, src);

@@ -8,12 +8,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
+
+#include "util/interrupt.h"
 
 extern char** environ;
 
@@ -214,10 +219,28 @@ int ChildProcess::wait() {
     pid_ = -1;
     return std::runtime_error(program_ + ": " + why);
   };
-  // wait for the end without reaping, so a handler can still stop it until then
-  siginfo_t info{};
-  while (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOWAIT) != 0)
-    if (errno != EINTR) throw fail(std::strerror(errno));
+  // wait for the end without reaping, so a handler can still stop it until then; polled,
+  // so a stop request ends the child and the wait (signals restart a blocking wait)
+  std::chrono::microseconds pause{100};
+  while (true) {
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOWAIT | WNOHANG) != 0) {
+      if (errno == EINTR) continue;
+      throw fail(std::strerror(errno));
+    }
+    if (info.si_pid != 0) break;
+    if (interrupt_signal() != 0) {
+      if (release_slot(slot_)) {
+        ::kill(pid_, SIGTERM);
+        while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+        }
+      }
+      pid_ = -1;
+      throw_if_interrupted();
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(2 * pause, std::chrono::microseconds(10000));
+  }
   if (!release_slot(slot_)) throw fail("ended by a signal handler");
   int status = 0;
   while (::waitpid(pid_, &status, 0) < 0)

@@ -48,7 +48,8 @@ class ChildProcess {
   // child has stopped reading or exited), or no error. Never raises SIGPIPE.
   std::error_code write(const void* data, std::size_t bytes);
   // Closes the child's stdin and waits for it to end. Returns its exit status, or 128 + the
-  // number of the signal that ended it. Throws std::runtime_error if it cannot be reaped.
+  // number of the signal that ended it. Throws std::runtime_error if it cannot be reaped,
+  // and util::Interrupted after ending and reaping the child once a stop was asked for.
   int wait();
 
   pid_t pid() const { return pid_; }  // -1 once reaped

@@ -19,7 +19,7 @@ void lift_work_limits() noexcept {
   limits() = WorkLimits{};
   limits().ticks *= kLift;
   limits().delay_slots *= kLift;
-  limits().phase_turns *= kLift;
+  limits().frequency_points *= kLift;
 }
 
 }  // namespace sliderlab::util

@@ -8,9 +8,9 @@
 namespace sliderlab::util {
 
 struct WorkLimits {
-  double ticks = 1e7;         // simulation ticks per run (a trace row each)
-  double delay_slots = 1e7;   // ticks of a delay line (8 bytes each)
-  double phase_turns = 2000;  // turns of a delayed loop's phase over its frequency range
+  double ticks = 1e7;             // simulation ticks per run (a trace row each)
+  double delay_slots = 1e7;       // ticks of a delay line (8 bytes each)
+  double frequency_points = 1e6;  // points of one frequency response (Nyquist, Bode)
 };
 
 const WorkLimits& work_limits() noexcept;
