@@ -14,7 +14,7 @@
 namespace sliderlab::cli {
 
 namespace {
-constexpr size_t kMaxWord = 80;
+constexpr size_t kMaxWord = 240;  // room for a long path, not for a 10^5-character value
 }  // namespace
 
 std::string one_line(std::string_view command, std::string_view message) {

@@ -19,8 +19,8 @@ constexpr double kMaxBaselineGain = 1e9;
 // an error and never a wrapped integer
 void require_delay_ticks(double seconds, double dt, const Sources& sources,
                          const std::string& key) {
-  sources.require(std::isfinite(seconds) && seconds >= 0, key,
-                  "must be finite and >= 0 (got " + util::shortest_decimal(seconds) + ")");
+  sources.require(seconds >= 0, key, "must be >= 0 (got " + util::shortest_decimal(seconds) + ")");
+  sources.require(std::isfinite(seconds), key, "must be finite");
   const double slots = util::work_limits().delay_slots;
   sources.require(seconds / dt <= slots, key,
                   util::shortest_decimal(seconds) + " s is " +
@@ -78,9 +78,10 @@ void validate_observer(const Scenario& s, const Sources& sources) {
 }  // namespace
 
 void validate(const Scenario& s, const Sources& src) {
-  src.require(s.duration > 0 && std::isfinite(s.duration), "scenario.duration",
-              "must be finite and > 0");
-  src.require(s.dt > 0 && std::isfinite(s.dt), "scenario.dt", "must be finite and > 0");
+  src.require(s.duration > 0, "scenario.duration", "must be > 0");
+  src.require(std::isfinite(s.duration), "scenario.duration", "must be finite");
+  src.require(s.dt > 0, "scenario.dt", "must be > 0");
+  src.require(std::isfinite(s.dt), "scenario.dt", "must be finite");
   src.require(s.dt <= s.duration, "scenario.dt", "must not exceed scenario.duration");
   const double max_ticks = util::work_limits().ticks;
   src.require(

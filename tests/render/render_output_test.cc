@@ -223,7 +223,10 @@ TEST(RenderOutput, MalformedTraceNamesFileAndLineAndWritesNothing) {
   ScratchDir scratch;
   const fs::path run = scratch.path() / "run";
   fs::create_directories(run);
-  std::ofstream(run / "trace.csv") << "t,p,r_p\n0,0,1\n0.01,oops,1\n";
+  // every column a trace has, so the bad cell is what the reader meets
+  std::ofstream(run / "trace.csv")
+      << "t,r_p,r_v,v_ref,p,v,u,u_delayed,F,F_hat,a_hat,d,F_comp\n"
+      << "0,1,0,0,0,0,0,0,0,0,0,0,0\n0.01,1,0,0,oops,0,0,0,0,0,0,0,0\n";
   const Cli cli = render_cli({run.string()});
   EXPECT_EQ(cli.code, 2);
   EXPECT_NE(cli.err.find("run/trace.csv:3"), std::string::npos) << cli.err;
