@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -90,6 +92,27 @@ std::string seconds(double t) {
   return text;
 }
 
+// A run folder's trace, checked against the length its metrics.json states: a trace cut
+// at a line boundary reads as a valid, shorter run otherwise. Rows are spaced by
+// s = t_1 - t_0 (dt, or N dt with --trace-every N, whose last row is the run's last tick),
+// so a whole trace ends in [D - s, D) for a run of D seconds; one row short ends at D - 2 s.
+report::Trace read_run_trace(const fs::path& trace_csv) {
+  report::Trace trace = report::read_trace_csv(trace_csv);
+  std::ifstream metrics(trace_csv.parent_path() / "metrics.json");
+  if (!metrics || trace.rows.size() < 2) return trace;
+  const nlohmann::json json = nlohmann::json::parse(metrics, nullptr, false);
+  if (json.is_discarded() || !json.contains("duration") || !json["duration"].is_number())
+    return trace;
+  const double stated = json["duration"].get<double>();
+  const double spacing = trace.rows[1].t - trace.rows[0].t;
+  const double end = trace.rows.back().t;
+  if (end < stated - 1.5 * spacing || end >= stated)
+    throw std::runtime_error(trace_csv.string() + ": ends at t = " + seconds(end) +
+                             " s, but metrics.json states a run of " + seconds(stated) +
+                             " s: the trace is incomplete");
+  return trace;
+}
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells(1);
   for (const char c : line)
@@ -129,7 +152,7 @@ std::vector<Lane> load_sweep(const fs::path& dir) {
     const size_t index = std::strtoul(name.c_str() + 6, nullptr, 10);
     if (keys < header.size() && index < rows.size() && rows[index].size() > keys)
       for (size_t k = 0; k < keys; ++k) label += " " + header[k] + "=" + rows[index][k];
-    lanes.push_back({label, report::read_trace_csv(dir / name / "trace.csv")});
+    lanes.push_back({label, read_run_trace(dir / name / "trace.csv")});
   }
   return lanes;
 }
@@ -173,7 +196,7 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
     FramePipeline pipeline(options.png ? staging.path() : fs::path(), video.get(),
                            png_thread_count());
     for (int frame = 0; frame < frames; ++frame) {
-      util::throw_if_interrupted();  // a stop request ends the render here, leaving nothing
+      util::throw_if_interrupted();  // the pipeline's writers, ffmpeg and staging unwind
       Image& image = pipeline.next_buffer();
       renderer.render_frame(frame, image);
       pipeline.submit();
@@ -225,7 +248,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
   for (const fs::path& dir : dirs) {
     if (fs::is_regular_file(dir)) {
       // a trace file named directly: its folder names the lane
-      lanes.push_back({lane_label(fs::absolute(dir).parent_path()), report::read_trace_csv(dir)});
+      lanes.push_back({lane_label(fs::absolute(dir).parent_path()), read_run_trace(dir)});
       continue;
     }
     if (!fs::exists(dir / "trace.csv") && fs::exists(dir / "comparison.csv")) {
@@ -243,7 +266,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       const size_t before = lanes.size();
       for (const std::string& name : cases)
         if (fs::exists(dir / name / "trace.csv"))
-          lanes.push_back({name, report::read_trace_csv(dir / name / "trace.csv")});
+          lanes.push_back({name, read_run_trace(dir / name / "trace.csv")});
       if (lanes.size() == before)
         throw std::runtime_error((dir / "comparison.csv").string() +
                                  ": no case subdirectory holds a trace.csv");
@@ -255,7 +278,7 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       continue;
     }
     if (!fs::exists(dir)) throw std::runtime_error(dir.string() + ": no such directory");
-    lanes.push_back({lane_label(dir), report::read_trace_csv(dir / "trace.csv")});
+    lanes.push_back({lane_label(dir), read_run_trace(dir / "trace.csv")});
   }
   return lanes;
 }

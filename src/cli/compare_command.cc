@@ -1,9 +1,11 @@
 #include "cli/compare_command.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "cli/runs.h"
 #include "report/plot.h"
 #include "scenario/cases.h"
@@ -55,6 +57,8 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values)
     if (!cases.back())
       throw UsageError("command line: --cases: unknown case '" + name + "' (" + known_case_names() +
                        ")");
+    if (std::find(cases.begin(), cases.end() - 1, cases.back()) != cases.end() - 1)
+      throw UsageError("command line: --cases: '" + name + "' is given twice");
   }
   return cases;
 }
@@ -81,13 +85,15 @@ int compare_main(const std::vector<std::string>& args) {
          scenario::load(options.scenario, scenario::with_case(load_options(options), *c)),
          {},
          {}});
-  const fs::path out = prepare_output(kCompare, options, runs);
+  OutputFolder folder(prepare_output(kCompare, options, runs));
+  const fs::path& out = folder.path();
   // each run keeps only its columns for the overlaid figure, on the span of them all
   std::vector<report::PlotRecorder> overlays;
   if (options.plot && report::plotting_available())
     for (const Run& run : runs)
       overlays.emplace_back(run.name, run.scenario.observer_enabled, tracked_signal(run.scenario),
                             plot_axis(runs));
+  folder.open();
   util::Progress progress("compare", runs.size(), "cases", {.quiet = options.quiet});
   std::vector<std::vector<std::string>> labels;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -105,6 +111,7 @@ int compare_main(const std::vector<std::string>& args) {
   plot_comparison(runs, overlays, out);
   if (!options.quiet) std::cout << "\n" << markdown;
   render_runs(runs, options);
+  folder.commit();
   return exit_code(runs);
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "cli/output_folder.h"
 #include "cli/runs.h"
 #include "scenario/unused.h"
 #include "sweep/grid.h"
@@ -184,11 +185,15 @@ std::optional<size_t> prepare_folder(const fs::path& out, const SweepPlan& plan,
     return sweep::recover_partial(out / "sweep.csv.partial", header,
                                   [&](size_t row) { return plan.shard.point_of_row(row); });
   }
+  // a sweep keeps its finished rows when it fails (to resume), so the folder is not rolled
+  // back like a run's; it must still be new, empty or one sliderlab wrote
+  check_output_folder(out);
   // the old manifest goes first: a kill before the new one is written leaves a folder that
   // --resume starts afresh, never an old sweep.csv that a new manifest would call complete
   fs::create_directories(out);
+  util::write_file_atomically(out / kOutputMarker, "written by sliderlab\n");
   for (const char* name : {"sweep.json", "sweep.csv", "sweep.csv.partial", "sweep.md", "sweep.png"})
-    fs::remove(out / name);
+    fs::remove_all(out / name);
   util::write_file_atomically(out / "sweep.json", sweep::manifest_json(manifest));
   return 0;
 }
@@ -222,7 +227,7 @@ int sweep_main(const std::vector<std::string>& args) {
            scenario::unused_keys(point_scenario(options, plan.grid, plan.shard.index)))
         std::cerr << scenario::warning_line(u) << "\n";
     const fs::path out =
-        options.out.empty() ? fs::path("out") / (base.name + "-sweep") : options.out;
+        options.out_given ? options.out : default_output_folder(base.name, "-sweep");
     const sweep::Manifest manifest = manifest_of(options, plan, base);
     const std::string header = sweep::header_line(plan.grid.keys());
     const std::optional<size_t> done = prepare_folder(out, plan, manifest, header);

@@ -25,7 +25,10 @@ bool plotting_available() {
 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  // a control character (a newline in a scenario name) would end the command
+  for (char c : text)
+    out += c == '\'' ? std::string("''")
+                     : std::string(1, static_cast<unsigned char>(c) < 0x20 ? ' ' : c);
   return out + "'";
 }
 
