@@ -5,12 +5,39 @@ option(SLIDERLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(SLIDERLAB_TESTS "Build the tests" ON)
 option(SLIDERLAB_BENCH "Build the benchmarks" ON)
 option(SLIDERLAB_RENDER "Build the OSMesa renderer" ON)
+option(SLIDERLAB_SANITIZE "Build everything with AddressSanitizer and UBSan (build-asan)" OFF)
+option(SLIDERLAB_FUZZ "Build only the libFuzzer targets, with clang (build-fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # clang-tidy (scripts/tidy.sh) reads it
+
+# ASan + UBSan over every target; a finding aborts (no recovery), so ctest sees it fail
+set(sliderlab_sanitizer_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+if(SLIDERLAB_SANITIZE)
+  # -O1 after the build type's flags: fast enough for the whole suite, stacks still readable
+  add_compile_options(${sliderlab_sanitizer_flags} -O1 -g
+                      # GCC warns falsely on instrumented code (libstdc++'s regex at -O1)
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(${sliderlab_sanitizer_flags})
+endif()
+if(SLIDERLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLIDERLAB_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # the libraries carry coverage counters; only the fuzz targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(SLIDERLAB_TESTS OFF)
+  set(SLIDERLAB_BENCH OFF)
+  set(SLIDERLAB_RENDER OFF)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -53,6 +80,12 @@ sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim
 
 if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
+endif()
+
+if(SLIDERLAB_FUZZ)
+  # the parsers need only util, friction, report, sim and scenario: no commands, no render
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # the commands as a library (tests call them in process), main.cc alone as the executable

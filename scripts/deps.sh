@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
   ffmpeg gnuplot-nox clang-format ccache
+  clang libfuzzer-14-dev clang-tidy
 )
 missing=()
 for p in "${packages[@]}"; do

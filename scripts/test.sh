@@ -1,8 +1,23 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds everything, checks formatting, runs every test.
+# Installs what is missing, builds everything, checks formatting, runs every test; then the
+# same suite under ASan + UBSan, the fuzzers for a bounded time, and clang-tidy. Each stage
+# has a time limit (minutes: TEST_MINUTES, SANITIZE_MINUTES, FUZZ_MINUTES, TIDY_MINUTES) and
+# prints its wall time. SLIDERLAB_CHECKS=quick stops after the first stage.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-"$here/scripts/build.sh"
-"$here/scripts/format.sh" --check
-cd "$here/build"
-ctest --output-on-failure -j"$(nproc)" --timeout 600
+stage() {
+  local name=$1 minutes=$2 start=$SECONDS
+  shift 2
+  echo "== $name (limit $minutes min)"
+  timeout --kill-after=30 $((minutes * 60)) "$@"
+  echo "== $name: $((SECONDS - start)) s"
+}
+stage "build and tests" "${TEST_MINUTES:-15}" bash -c '
+  set -euo pipefail
+  "$1/scripts/build.sh"
+  "$1/scripts/format.sh" --check
+  ctest --test-dir "$1/build" --output-on-failure -j"$(nproc)" --timeout 600' _ "$here"
+[[ ${SLIDERLAB_CHECKS:-all} == quick ]] && exit 0
+stage "sanitizers" "${SANITIZE_MINUTES:-15}" "$here/scripts/sanitize.sh"
+stage "fuzzing" "${FUZZ_MINUTES:-8}" "$here/scripts/fuzz.sh"
+stage "clang-tidy" "${TIDY_MINUTES:-10}" "$here/scripts/tidy.sh"
