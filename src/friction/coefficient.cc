@@ -128,8 +128,10 @@ Coefficient Coefficient::parse(const std::string& text) {
 
   if (has_assignment(text))
     throw std::invalid_argument(quoted + ": assignment is not allowed in an expression of t");
-  auto expression = std::make_unique<Expression>(text);
+  std::unique_ptr<Expression> expression;
   try {
+    // muparser refuses some texts (over 20000 characters) as soon as it is given them
+    expression = std::make_unique<Expression>(text);
     // GetUsedVar() parses with unknown names collected instead of rejected
     for (const auto& [name, address] : expression->parser.GetUsedVar())
       if (name != "t")

@@ -42,10 +42,13 @@ void check_parameter(const ParameterSpec& spec, const Coefficient& value, double
     throw std::invalid_argument("friction." + spec.key + " = '" + value.text() + "': " + why);
   };
   const auto check = [&](double x, double t) {
-    const std::string at = value.is_constant() ? "" : " at t = " + std::to_string(t) + " s";
-    if (!std::isfinite(x)) fail("not finite" + at);
+    // the time is formatted only for the message: a passing sample costs no string
+    const auto at = [&] {
+      return value.is_constant() ? std::string() : " at t = " + std::to_string(t) + " s";
+    };
+    if (!std::isfinite(x)) fail("not finite" + at());
     if (x < spec.minimum)
-      fail(std::to_string(x) + " " + spec.unit + at + " is below the minimum " +
+      fail(std::to_string(x) + " " + spec.unit + at() + " is below the minimum " +
            std::to_string(spec.minimum) + " " + spec.unit);
   };
   if (value.is_constant()) return check(value(0.0), 0.0);

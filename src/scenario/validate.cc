@@ -33,8 +33,9 @@ void validate_signal(const sim::SignalSpec& spec, const std::string& section,
 void validate_friction(const Scenario& s, const Sources& sources) {
   const friction::ModelInfo& model = *friction::find_model(s.friction_model);
   for (const auto& [key, value] : s.friction_parameters) {
+    // named capture: clang 14 (the fuzz build) cannot capture a structured binding
     const auto spec = std::find_if(model.parameters.begin(), model.parameters.end(),
-                                   [&](const auto& p) { return p.key == key; });
+                                   [&wanted = key](const auto& p) { return p.key == wanted; });
     friction::Coefficient c;
     try {
       c = friction::Coefficient::parse(value);

@@ -77,6 +77,15 @@ TEST(Coefficient, ParseErrorsSayWhy) {
   EXPECT_NO_THROW(Coefficient::parse("t >= 1 ? 1 : (t == 0.5 ? 2 : 3)"));
 }
 
+// muparser refuses an expression of 20000 characters or more when it is handed the text
+TEST(Coefficient, OverlongExpressionIsAParseError) {
+  std::string text = "t";
+  while (text.size() < 20001) text += "+t";
+  expect_rejected(text, "neither a number nor an expression of t");
+  text.resize(19999);  // ends in 't'
+  EXPECT_FALSE(Coefficient::parse(text).is_constant());
+}
+
 TEST(Coefficient, CopiesAreIndependent) {
   Coefficient a = Coefficient::parse("1 + 2*t");
   Coefficient b = a;  // shares the expression; each thread evaluates it in its own parser
