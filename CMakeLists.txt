@@ -21,8 +21,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # clang-tidy (scripts/tidy.sh) reads it
 set(sliderlab_sanitizer_flags -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
 if(SLIDERLAB_SANITIZE)
-  # -O1 after the build type's flags: fast enough for the whole suite, stacks still readable
-  add_compile_options(${sliderlab_sanitizer_flags} -O1 -g
+  # -O1 after the build type's flags: fast enough for the whole suite; -g1 (line tables)
+  # gives the reports file:line at a fraction of the compile time of -g
+  add_compile_options(${sliderlab_sanitizer_flags} -O1 -g1
                       # GCC warns falsely on instrumented code (libstdc++'s regex at -O1)
                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(${sliderlab_sanitizer_flags})

@@ -15,7 +15,7 @@ FramePipeline::FramePipeline(std::filesystem::path png_dir, FfmpegPipe* video, i
     : png_dir_(std::move(png_dir)), video_(video) {
   const int writers = png_dir_.empty() ? 0 : std::max(png_threads, 1);
   // enough buffers that every writer has one while the renderer fills the next
-  slots_.resize(static_cast<size_t>(writers + 3));
+  slots_.resize(static_cast<size_t>(writers) + 3);
   for (size_t i = 0; i < slots_.size(); ++i) free_.push_back(static_cast<int>(i));
   for (int i = 0; i < writers; ++i) threads_.emplace_back([this] { png_writer(); });
   if (video_) threads_.emplace_back([this] { video_writer(); });

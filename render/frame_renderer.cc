@@ -125,6 +125,8 @@ void read_back(const std::uint8_t* rgba, int width, int height, Image& image) {
 struct FrameRenderer::Impl {
   Impl(const std::vector<Lane>& lanes, const RenderOptions& options);
   ~Impl();
+  Impl(const Impl&) = delete;  // owns GL objects
+  Impl& operator=(const Impl&) = delete;
 
   void begin_2d() const;
   void begin_3d(int lane) const;

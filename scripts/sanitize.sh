@@ -13,7 +13,7 @@ export CCACHE_BASEDIR="$here"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$here/tests/sanitizers/lsan.supp:print_suppressions=0
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DSLIDERLAB_SANITIZE=ON \
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DSLIDERLAB_SANITIZE=ON \
   -DSLIDERLAB_WERROR=ON -DSLIDERLAB_BENCH=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 cd "$build"

@@ -16,7 +16,8 @@ status=0
 timeout --kill-after=30 "${TIDY_TIMEOUT:-1200}" \
   run-clang-tidy -clang-tidy-binary clang-tidy-14 -p "$build" -j "${TIDY_JOBS:-$(nproc)}" -quiet \
   -extra-arg=-Wno-unknown-warning-option "$here/(src|render)/.*\.cc$" >"$log" 2>&1 || status=$?
-# the findings and their context, without the per-file banners
-grep -v -E '^(clang-tidy-14 |[0-9]+ warnings? (and [0-9]+ errors? )?generated|Suppressed [0-9]+ warnings|Use -header-filter|Enabled checks:|Running clang-tidy for|$)' "$log" || true
+# the findings and their context, without colours and the per-file banners
+sed 's/\x1b\[[0-9;]*m//g' "$log" |
+  grep -v -E '^(clang-tidy-14 |[0-9]+ warnings? (and [0-9]+ errors? )?generated|Suppressed [0-9]+ warnings|Use -header-filter|Enabled checks:|Running clang-tidy for|$)' || true
 ((status == 0)) && echo "clang-tidy: clean" || echo "clang-tidy: findings (exit $status)"
 exit "$status"

@@ -25,6 +25,7 @@ std::vector<NyquistPoint> nyquist_curve(const QuasiRational& loop, double omega_
   const int count = std::max(
       2, static_cast<int>(std::ceil(std::log10(omega_max / omega_min) * points_per_decade)) + 1);
   std::vector<NyquistPoint> base;
+  base.reserve(static_cast<size_t>(count));
   for (int i = 0; i < count; ++i)
     base.push_back(at(omega_min * std::pow(omega_max / omega_min, i / (count - 1.0))));
 
@@ -71,6 +72,7 @@ std::vector<BodePoint> bode_response(const QuasiRational& loop, double omega_min
   const int count = std::max(
       2, static_cast<int>(std::ceil(std::log10(omega_max / omega_min) * points_per_decade)) + 1);
   std::vector<double> grid;
+  grid.reserve(static_cast<size_t>(count) + include.size());
   for (int i = 0; i < count; ++i)
     grid.push_back(omega_min * std::pow(omega_max / omega_min, i / (count - 1.0)));
   grid.back() = omega_max;

@@ -19,7 +19,7 @@ namespace sliderlab::scenario {
 // the position loop designed against the plant its spec names. Throws ScenarioError
 // naming the key of a design that cannot be made.
 struct DesignedLoop {
-  LoopRole loop;
+  LoopRole loop = LoopRole::velocity;
   control::LoopDesignSpec spec;
   control::LoopDesign design;
 };

@@ -85,6 +85,7 @@ std::vector<KeyInfo> keys_meaning(const std::string& key) {
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<KeyInfo> found;
+  found.reserve(scored.size());
   for (const auto& [hits, info] : scored) found.push_back(info);
   return found;
 }

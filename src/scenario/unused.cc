@@ -110,7 +110,7 @@ std::string why_unused(const Scenario& s, const std::string& key) {
   const std::string section = section_of(key);
   const std::string name = name_of(key);
   const bool open_loop = s.controller_type == ControllerType::open_loop;
-  const std::string open = "controller.type = open_loop follows no reference and has no loops";
+  const char* const open = "controller.type = open_loop follows no reference and has no loops";
   if (section == "drive")
     return open_loop ? drive_field_unused(s.drive, name)
                      : "only controller.type = open_loop reads the drive";

@@ -35,6 +35,7 @@ class AtomicFile {
  public:
   // throws std::runtime_error when the temporary cannot be opened
   explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile() = default;  // an uncommitted temporary goes with staged_
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 

@@ -40,7 +40,7 @@ bool release_slot(int slot) {
 }
 
 bool is_executable_file(const std::filesystem::path& candidate) {
-  struct stat status;
+  struct stat status {};
   return ::stat(candidate.c_str(), &status) == 0 && S_ISREG(status.st_mode) &&
          ::access(candidate.c_str(), X_OK) == 0;
 }
@@ -70,8 +70,8 @@ class SigpipeGuard {
   SigpipeGuard& operator=(const SigpipeGuard&) = delete;
 
  private:
-  sigset_t sigpipe_;
-  sigset_t previous_;
+  sigset_t sigpipe_{};
+  sigset_t previous_{};
   bool was_pending_ = false;
 };
 
@@ -115,8 +115,8 @@ class SpawnSetup {
   const posix_spawnattr_t* attributes() const { return &attributes_; }
 
  private:
-  posix_spawn_file_actions_t actions_;
-  posix_spawnattr_t attributes_;
+  posix_spawn_file_actions_t actions_{};
+  posix_spawnattr_t attributes_{};
 };
 
 }  // namespace
@@ -144,8 +144,11 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOpti
   if (argv.empty()) throw std::invalid_argument("child process: empty argument vector");
   const std::optional<std::filesystem::path> executable = find_program(program_);
   if (!executable) throw std::runtime_error(program_ + ": not found on PATH");
+  // posix_spawn takes char*: copies of the arguments give them without a cast
+  std::vector<std::string> owned_args(argv);
   std::vector<char*> args;
-  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.reserve(owned_args.size() + 1);
+  for (std::string& arg : owned_args) args.push_back(arg.data());
   args.push_back(nullptr);
 
   int fds[2];
