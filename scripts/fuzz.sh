@@ -35,7 +35,8 @@ printf '%s\0--plant.mass=7\nobserver.k=3\n--friction.model=lugre\n' \
   "$(cat "$here/scenarios/thesis/4_1_step.ini")" >"$seeds/scenario_load_fuzz/with_sources"
 n=0
 while IFS= read -r value; do
-  printf '%s' "$value" >"$seeds/coefficient_fuzz/value_$((n++))"
+  printf '%s' "$value" >"$seeds/coefficient_fuzz/value_$n"
+  n=$((n + 1))
 done < <(sed -n 's/#.*//; s/^[A-Za-z_0-9]* *= *\(.*[^ ]\) *$/\1/p' "${ini_files[@]}" | sort -u)
 # muparser refuses 20000 characters or more as soon as it is given the text
 { printf t; printf '+t%.0s' $(seq 10000); } >"$seeds/coefficient_fuzz/overlong"

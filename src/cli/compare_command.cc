@@ -61,6 +61,7 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values)
 void plot_comparison(const std::vector<Run>& runs, const fs::path& out) {
   if (!report::plotting_available()) return;
   std::vector<report::PlotCase> plots;
+  plots.reserve(runs.size());
   for (const Run& run : runs)
     plots.push_back(
         {run.name, out / run.name / "trace.csv", run.scenario.observer_enabled, &run.result.trace});

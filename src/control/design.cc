@@ -168,6 +168,7 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
   // T0 = A + sum_i c_i B_i with A = K/(s+K), B_i = s^{i+1}/((s+K)^2 denQ), c_i of numQ
   const TransferFunction A{Polynomial{K}, s_plus_k};
   std::vector<TransferFunction> B;
+  B.reserve(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) B.push_back({Polynomial::monomial(i + 1), den_t0});
 
   const int terms = 3;
@@ -228,7 +229,7 @@ LoopDesign solve_design(const LoopDesignSpec& spec, const TransferFunction& inne
   }
   S = S * col_scale.asDiagonal();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(S);
-  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::VectorXd& sv = svd.singularValues();
   if (!(sv(n - 1) > kMinReciprocalCondition * sv(0)))
     throw FieldError("objective", "objective '" + spec.objective.to_string() +
                                       "' gives dependent or conflicting conditions for this K and "

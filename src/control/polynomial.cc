@@ -74,6 +74,7 @@ std::vector<std::complex<double>> Polynomial::roots() const {
   for (int i = 0; i <= n; ++i) coefficients(i) = c_[static_cast<size_t>(i)];
   Eigen::PolynomialSolver<double, Eigen::Dynamic> solver(coefficients);
   std::vector<std::complex<double>> result;
+  result.reserve(static_cast<size_t>(solver.roots().size()));
   for (int i = 0; i < solver.roots().size(); ++i) result.push_back(solver.roots()(i));
   // deterministic order: by real part, then imaginary part
   std::sort(result.begin(), result.end(), [](auto a, auto b) {

@@ -35,7 +35,7 @@ Interrupted::Interrupted(int signal_number)
     : std::runtime_error(describe(signal_number)), signal_number_(signal_number) {}
 
 void install_interrupt_handlers() {
-  struct sigaction action;
+  struct sigaction action {};
   std::memset(&action, 0, sizeof action);
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
