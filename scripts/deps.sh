@@ -11,6 +11,8 @@ packages=(
   slurm-wlm munge parallel
   # GNU time and hyperfine, for the bench scripts
   hyperfine time
+  # the checks: libFuzzer targets and clang-tidy
+  clang libfuzzer-14-dev clang-tidy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -151,6 +151,7 @@ Coefficient Coefficient::parse(const std::string& text) {
     throw std::invalid_argument(quoted + ": assignment is not allowed in an expression of t");
   std::unique_ptr<Expression> expression;
   try {
+    // muparser refuses some texts (over 20000 characters) as soon as it is given them
     expression = std::make_unique<Expression>(text);
     // GetUsedVar() parses with unknown names collected instead of rejected
     for (const auto& [name, address] : expression->parser.GetUsedVar())
