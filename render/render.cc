@@ -20,6 +20,7 @@
 #include "render/render_check.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
+#include "util/progress.h"
 
 namespace sliderlab::render {
 namespace {
@@ -195,12 +196,16 @@ RenderResult render_lanes(const std::vector<Lane>& lanes, const RenderOptions& o
   {
     FramePipeline pipeline(options.png ? staging.path() : fs::path(), video.get(),
                            png_thread_count());
+    util::Progress progress("render", static_cast<size_t>(frames), "frames",
+                            {.quiet = !options.progress});
     for (int frame = 0; frame < frames; ++frame) {
       util::throw_if_interrupted();  // the pipeline's writers, ffmpeg and staging unwind
       Image& image = pipeline.next_buffer();
       renderer.render_frame(frame, image);
       pipeline.submit();
+      progress.advance();
     }
+    progress.finish();
     pipeline.finish();
   }
   if (video) {

@@ -30,6 +30,9 @@ struct RenderOptions {
   // x264 preset: ultrafast keeps encoding cheap next to rendering on a small machine, at
   // about three times the file size of veryfast (some 2.5 Mbit/s at 1280x720)
   std::string video_preset = "ultrafast";
+  // a progress line on stderr for a render over a second (util/progress); off where the
+  // caller captures stderr (run and compare --render read it back for errors)
+  bool progress = false;
 };
 
 // One case drawn as a horizontal band of the frame; lanes are stacked top to bottom.

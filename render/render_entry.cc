@@ -105,6 +105,7 @@ int render_command_main(const std::vector<std::string>& args) {
   }
   if (line.files.empty()) throw UsageError("no run directory given (see --help)");
   RenderOptions options = options_from(vm);
+  options.progress = true;
   const std::string out = vm.count("out") ? vm["out"].as<std::string>() : "";
   if (vm.count("out") && out.empty())
     throw UsageError("command line: --out: empty; name a folder (or drop --out)");

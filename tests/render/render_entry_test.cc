@@ -1,8 +1,8 @@
 // The renderer in its own executable: `run --render` through sliderlab-render draws the
 // same frame bytes as rendering the run's trace in process, and compare's lanes come out
-// labelled and ordered as in process; a SIGTERM to sliderlab stops the render child
-// (which leaves no partial output) and sliderlab reports it once, exit 143; sliderlab
-// itself links no libOSMesa.
+// labelled and ordered as in process; a long render shows its progress; a SIGTERM to sliderlab
+// stops the render child (which leaves no partial output) and sliderlab reports it once, exit 143;
+// sliderlab itself links no libOSMesa.
 #include "render/render_entry.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +71,22 @@ TEST_F(RenderEntryTest, RunRenderDrawsTheFramesOfTheTraceAsInProcess) {
   const std::vector<std::string> own =
       in_process({{"4_1_step", report::read_trace_csv(out / "trace.csv")}}, "in_process");
   EXPECT_EQ(child, own);
+}
+
+// a render of more than a second says how far it is on a terminal's stderr, ending with
+// every frame (1200 PNG frames at 640x360 take several seconds at the ~230 fps measured
+// here); script(1) gives the render a real terminal and copies what it shows to stdout
+TEST_F(RenderEntryTest, ALongRenderShowsItsProgressToTheLastFrame) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(sliderlab("run " + kScenario + " --no-plot -q --out '" + out.string() + "'").exit_code,
+            0);
+  const std::string render = "'" + SLIDERLAB_BINARY + "' render '" + out.string() +
+                             "' --no-video --width 640 --height 360 --fps 60";
+  const fs::path shown = dir_ / "terminal.txt";
+  const std::string command =
+      "script -qec \"" + render + "\" /dev/null >'" + shown.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(shown);
+  EXPECT_NE(slurp(shown).find("render: 1200/1200 frames"), std::string::npos) << slurp(shown);
 }
 
 TEST_F(RenderEntryTest, CompareRenderHasOneLanePerCaseInCaseOrder) {
