@@ -9,7 +9,7 @@ build=${SANITIZE_BUILD_DIR:-$here/build-asan}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 export CCACHE_BASEDIR="$here"
-# children (the sliderlab binary the tests start, its render helper) inherit these
+# children (the sliderlab binary the tests start, sliderlab-render) inherit these
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$here/tests/sanitizers/lsan.supp:print_suppressions=0
