@@ -79,6 +79,8 @@ void validate_observer(const Scenario& s, const Sources& sources) {
 }  // namespace
 
 void validate(const Scenario& s, const Sources& src) {
+  src.require(!s.name.empty(), "scenario.name",
+              "is empty; give a short name (it names the output folder)");
   src.require(s.duration > 0, "scenario.duration", "must be > 0");
   src.require(std::isfinite(s.duration), "scenario.duration", "must be finite");
   src.require(s.dt > 0, "scenario.dt", "must be > 0");

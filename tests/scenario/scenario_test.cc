@@ -75,6 +75,9 @@ TEST_F(ScenarioFiles, ErrorsNameTheFileAndTheKey) {
   expect_error("[velocity_loop]\nobjective = wobble\n", {}, "velocity_loop.objective");
   expect_error("[position_reference]\nshape = wave\n", {}, "position_reference.shape");
   expect_error("[plant]\nmass = 3\nmass = 4\n", {}, "plant.mass");
+  // '#' starts a comment anywhere, so this name is empty: it would not print back (found
+  // by the scenario fuzzer: the resolved INI then loaded with the default name)
+  expect_error("[scenario]\nname = # a rig\n", {}, f + ": scenario.name: is empty");
   expect_error("", {"--plant.mass=0"}, "command line: plant.mass: must be > 0");
   expect_error("", {"--plant.ma=3"}, "command line: unknown key 'plant.ma'");
 }
