@@ -5,6 +5,8 @@
 # kept in build-fuzz/artifacts/.
 #   FUZZ_SECONDS   seconds per target (60)       FUZZ_RSS_MB  memory limit per target (2048)
 #   FUZZ_TIMEOUT   seconds per input (10)        FUZZ_JOBS    targets run at once (nproc)
+#   FUZZ_SEED      libFuzzer's random seed (1, so a CI run repeats the last one's inputs;
+#                  0: a new seed each run, for exploring by hand)
 #   arguments: the targets to run (default: all)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,6 +14,7 @@ build=${FUZZ_BUILD_DIR:-$here/build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
 rss_mb=${FUZZ_RSS_MB:-2048}
 timeout_s=${FUZZ_TIMEOUT:-10}
+fuzz_seed=${FUZZ_SEED:-1}
 jobs=${FUZZ_JOBS:-$(nproc)}
 targets=("$@")
 ((${#targets[@]})) || targets=(scenario_load_fuzz coefficient_fuzz trace_read_fuzz)
@@ -49,7 +52,7 @@ run_target() {
   local status=0
   # the outer timeout bounds the stage even if libFuzzer itself wedges
   timeout --kill-after=30 $((seconds + 120)) "$build/tests/fuzz/$target" \
-    -max_total_time="$seconds" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" \
+    -max_total_time="$seconds" -seed="$fuzz_seed" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
     "$build/corpus/$target" "$seeds/$target" >"$log" 2>&1 || status=$?
   local runs
@@ -63,6 +66,6 @@ run_target() {
 }
 
 export -f run_target
-export build seeds seconds rss_mb timeout_s
+export build seeds seconds rss_mb timeout_s fuzz_seed
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_target {}'
