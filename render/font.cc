@@ -120,14 +120,14 @@ void FontAtlas::pack() {
   height_ = shelf_y + shelf_height + 1;
   bitmap_.assign(static_cast<size_t>(width_) * height_, 0);
   for (int y = 1; y <= kSolidSize; ++y)
-    std::fill_n(bitmap_.begin() + y * width_ + 1, kSolidSize, std::uint8_t{255});
+    std::fill_n(bitmap_.begin() + std::ptrdiff_t{y} * width_ + 1, kSolidSize, std::uint8_t{255});
   solid_u_ = (1 + 0.5f * kSolidSize) / static_cast<float>(width_);
   solid_v_ = (1 + 0.5f * kSolidSize) / static_cast<float>(height_);
   for (Face& face : faces_)
     for (Glyph& glyph : face.glyphs) {
       for (int y = 0; y < glyph.height; ++y)
-        std::copy_n(glyph.pixels.begin() + y * glyph.width, glyph.width,
-                    bitmap_.begin() + (glyph.atlas_y + y) * width_ + glyph.atlas_x);
+        std::copy_n(glyph.pixels.begin() + std::ptrdiff_t{y} * glyph.width, glyph.width,
+                    bitmap_.begin() + std::ptrdiff_t{glyph.atlas_y + y} * width_ + glyph.atlas_x);
       glyph.pixels = {};
     }
 }

@@ -90,7 +90,9 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   if (!file) throw std::runtime_error(path.string() + ": cannot open for writing");
   std::vector<png_bytep> rows(static_cast<size_t>(image.height));
   for (int r = 0; r < image.height; ++r)
-    rows[static_cast<size_t>(r)] = const_cast<png_bytep>(image.pixel(0, r));
+    // libpng's row type is non-const although writing only reads the rows
+    rows[static_cast<size_t>(r)] =
+        const_cast<png_bytep>(image.pixel(0, r));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   PngError error;
   if (!write_rows(file.get(), image.width, image.height, rows.data(), &error))
     throw std::runtime_error(path.string() + ": " + error.message);

@@ -10,7 +10,7 @@ namespace {
 // A box's faces: each corner picks lo (0) or hi (1) per axis, counter-clockwise seen from
 // outside, so the winding agrees with the outward normal.
 struct BoxFace {
-  std::array<std::array<int, 3>, 4> corners;
+  std::array<std::array<int, 3>, 4> corners{};
   Vec3 normal;
 };
 

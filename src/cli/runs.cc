@@ -47,6 +47,7 @@ std::string hertz_or_dash(const std::optional<double>& f) {
 // one stated warning per given key that no run reads (on stderr, even with --quiet)
 void warn_unused(const std::vector<Run>& runs) {
   std::vector<const scenario::Scenario*> scenarios;
+  scenarios.reserve(runs.size());
   for (const Run& run : runs) scenarios.push_back(&run.scenario);
   for (const scenario::UnusedKey& u : scenario::unused_in_all(scenarios))
     std::cerr << scenario::warning_line(u) << "\n";
@@ -122,7 +123,7 @@ scenario::LoadOptions load_options(const RunsOptions& options) {
 fs::path prepare_output(const RunsCommand& command, RunsOptions& options,
                         const std::vector<Run>& runs) {
   const scenario::Scenario& first = runs.front().scenario;
-  const fs::path out =
+  fs::path out =
       options.out_given ? options.out : default_output_folder(first.name, command.folder_suffix);
   check_output_folder(out);
   // designs are checked while loading; building here catches the rest before any output
@@ -237,9 +238,10 @@ std::string write_table(const fs::path& out, const std::string& stem,
                         const std::vector<Run>& runs) {
   fs::create_directories(out);
   std::vector<report::CaseMetrics> table;
+  table.reserve(runs.size());
   for (size_t i = 0; i < runs.size(); ++i) table.push_back({labels[i], runs[i].metrics});
   util::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(label_columns, table));
-  const std::string markdown =
+  std::string markdown =
       report::comparison_markdown(runs.front().scenario.name, label_columns, table);
   util::write_file_atomically(out / (stem + ".md"), markdown);
   return markdown;
@@ -249,6 +251,7 @@ void render_runs(const std::vector<Run>& runs, const RunsOptions& options) {
   if (!options.render) return;
 #ifdef SLIDERLAB_HAVE_RENDER
   std::vector<RenderLaneFolder> lanes;  // the folders write_run filled
+  lanes.reserve(runs.size());
   for (const Run& run : runs)
     lanes.push_back({run.name.empty() ? run.scenario.name : run.name, run.dir});
   render_lane_folders(lanes, options.render_options, options.quiet);

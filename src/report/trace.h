@@ -71,7 +71,8 @@ std::string trace_header();
 // The longest shortest form of a double ("-2.2250738585072014e-308" is 24) and of a row.
 inline constexpr std::size_t kCellMaxBytes = 32;
 inline constexpr std::size_t kTraceRowMaxBytes = kTraceColumns.size() * (kCellMaxBytes + 1);
-inline constexpr std::size_t kTraceChunkBytes = 64 * 1024;  // written to the file at a time
+inline constexpr std::size_t kTraceChunkBytes =
+    std::size_t{64} * 1024;  // written to the file at a time
 
 // Rows of the CSV form, one at a time, into a caller's buffer: the cells of
 // util::shortest_decimal (std::to_chars), comma-separated, and a newline. A cell whose

@@ -81,14 +81,14 @@ Binding bind(std::string key, Access access, std::string unit, std::string meani
           [access, k](Scenario& s, const std::string& text, const Sources& src) {
             access(s) = Codec<T>::parse(text, k, src);
           },
-          // reading only: the accessor is shared with assign
-          [access](const Scenario& s) { return Codec<T>::show(access(const_cast<Scenario&>(s))); }};
+          // the accessor is generic over constness, so reading needs no cast
+          [access](const Scenario& s) { return Codec<T>::show(access(s)); }};
 }
 
 template <typename T>
 Binding field(std::string key, T Scenario::*member, std::string unit, std::string meaning) {
   return bind<T>(
-      std::move(key), [member](Scenario& s) -> T& { return s.*member; }, std::move(unit),
+      std::move(key), [member](auto& s) -> auto& { return s.*member; }, std::move(unit),
       std::move(meaning));
 }
 
@@ -96,14 +96,15 @@ template <typename Part, typename T>
 Binding field(std::string key, Part Scenario::*part, T Part::*member, std::string unit,
               std::string meaning) {
   return bind<T>(
-      std::move(key), [part, member](Scenario& s) -> T& { return s.*part.*member; },
+      std::move(key), [ part, member ](auto& s) -> auto& { return s.*part.*member; },
       std::move(unit), std::move(meaning));
 }
 
 // a name of a registry (friction models, observer functions): checked as it is read
-Binding registry_name(std::string key, std::string Scenario::*member, std::string meaning,
-                      std::function<bool(const std::string&)> known, std::string names,
-                      std::string what) {
+Binding registry_name(const std::string& key, std::string Scenario::*member,
+                      const std::string& meaning,
+                      const std::function<bool(const std::string&)>& known,
+                      const std::string& names, const std::string& what) {
   Binding b = field(key, member, "", meaning + ": " + names);
   b.kind = KeyKind::choice;
   b.assign = [key, member, known, names, what](Scenario& s, const std::string& text,
