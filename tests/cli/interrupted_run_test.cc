@@ -30,14 +30,7 @@ int interrupted_exit(const fs::path& out, int signal) {
                                    "--out",
                                    out.string(),
                                    "--scenario.duration=3600"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t child = ::fork();
-  if (child == 0) {
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t child = testing::spawn(std::move(args));
   // wait for the staged trace to appear (the run has started ticking), at most 20 s
   const fs::path staged = out / ".trace.csv.partial";
   for (int i = 0; i < 2000 && !fs::exists(staged); ++i)

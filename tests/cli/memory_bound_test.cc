@@ -41,14 +41,7 @@ class MemoryBound : public testing::CommandTest {
                                      std::to_string(trace_every),
                                      "--scenario.duration=" + std::to_string(duration),
                                      "--scenario.dt=1e-3"};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const pid_t child = ::fork();
-    if (child == 0) {
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
+    const pid_t child = testing::spawn(std::move(args));
     int status = 0;
     rusage usage{};
     EXPECT_EQ(::wait4(child, &status, 0, &usage), child);

@@ -11,17 +11,14 @@
 #include <random>
 #include <sstream>
 
+#include "cli/cli_support.h"
+
 namespace sliderlab::sweep {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using testing::slurp;
 
 TEST(ReorderBuffer, ReleasesRowsInSequenceWhateverOrderTheyArriveIn) {
   std::vector<size_t> order(50);
