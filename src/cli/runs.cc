@@ -10,6 +10,7 @@
 #include "cli/render_command.h"
 #include "report/comparison.h"
 #include "report/plot.h"
+#include "scenario/build.h"
 #include "scenario/describe.h"
 #include "scenario/unused.h"
 #include "sim/measured_run.h"
@@ -192,7 +193,7 @@ std::string plot_title(const Run& run) {
 void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
   const scenario::Scenario& s = run.scenario;
   fs::create_directories(dir);
-  report::TraceWriter trace(dir / "trace.csv", outputs.trace_every);
+  report::TraceWriter trace(dir / "trace.csv", outputs.trace_every, scenario::trace_extras(s));
   std::optional<report::PlotRecorder> plot;
   if (outputs.plot && report::plotting_available())
     plot.emplace(run.name, s.observer_enabled, tracked_signal(s),

@@ -27,6 +27,8 @@ class ForceController {
   virtual void reset() = 0;
   // the velocity loop's reference at the last command, m/s (0 where there is none)
   virtual double velocity_reference() const { return 0.0; }
+  // anti-windup: the last command took effect only as `actual` (N), see LoopController
+  virtual void condition(double actual) { (void)actual; }
 };
 
 class Cascade final : public ForceController {
@@ -36,12 +38,16 @@ class Cascade final : public ForceController {
   double command(const Measurement& m) override;
   void reset() override;
   double velocity_reference() const override { return v_ref_; }
+  // the velocity loop re-bases; the position loop takes the command that the velocity
+  // loop's corrected reference implies
+  void condition(double actual) override;
 
  private:
   // the loops are fixed at construction; their state is theirs to reset
   const std::unique_ptr<LoopController> position_;
   const std::unique_ptr<LoopController> velocity_;
-  double v_ref_ = 0;  // m/s
+  double v_ref_ = 0;             // m/s
+  double position_command_ = 0;  // the position loop's last output, m/s
 };
 
 }  // namespace sliderlab::control

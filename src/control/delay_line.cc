@@ -23,6 +23,13 @@ double DelayLine::push(double x) {
   return out;
 }
 
+void DelayLine::replace_newest(double x) {
+  if (ticks_ == 0) return;
+  double& newest = buffer_[static_cast<size_t>(head_ == 0 ? ticks_ - 1 : head_ - 1)];
+  sum_ += x - newest;
+  newest = x;
+}
+
 void DelayLine::reset() {
   std::fill(buffer_.begin(), buffer_.end(), 0.0);
   head_ = 0;

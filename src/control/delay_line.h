@@ -21,6 +21,8 @@ class DelayLine {
   // sum of the N samples held (the N previous pushes)
   double sum() const { return sum_; }
   int ticks() const { return ticks_; }
+  // replaces the newest sample held (the last push) by x
+  void replace_newest(double x);
   void reset();
 
  private:

@@ -18,13 +18,21 @@ class FeedbackLoop final : public LoopController {
   static TransferFunction pi(double proportional, double integral);
 
   double step(double reference, double measured) override {
-    return scale_ * c_.step(reference - measured);
+    last_ = scale_ * c_.step(reference - measured);
+    return last_;
   }
-  void reset() override { c_.reset(); }
+  void reset() override {
+    c_.reset();
+    last_ = 0;
+  }
+  // back-calculation at the gain that makes it exact: the integrator's state becomes what
+  // the error giving `actual` would have left (tracking time constant P/I)
+  double condition(double actual) override;
 
  private:
   LtiBlock c_;
   const double scale_;  // kg on the mass-normalised velocity plant, else 1
+  double last_ = 0;     // the last command
 };
 
 }  // namespace sliderlab::control

@@ -5,8 +5,12 @@
 namespace sliderlab::control {
 
 FrictionObserver::FrictionObserver(std::unique_ptr<ObserverFunction> g, double model_mass,
-                                   double dt, double initial_estimate)
-    : g_(std::move(g)), mass_(model_mass), dt_(dt), initial_estimate_(initial_estimate) {
+                                   double dt, double initial_estimate, double velocity_deadband)
+    : g_(std::move(g)),
+      mass_(model_mass),
+      dt_(dt),
+      initial_estimate_(initial_estimate),
+      deadband_(velocity_deadband) {
   reset(0.0);
 }
 
@@ -26,7 +30,7 @@ void FrictionObserver::update(double v, double u_obs) {
 }
 
 double FrictionObserver::f_hat() const {
-  if (v_ == 0.0) return 0.0;
+  if (v_ == 0.0 || std::abs(v_) < deadband_) return 0.0;
   return v_ > 0 ? a_hat() : -a_hat();
 }
 

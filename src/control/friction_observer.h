@@ -1,7 +1,7 @@
 // Adaptive Coulomb friction observer (thesis 3.4-3.5), modified for the delay (Fig. 3.6).
 //
 //   (v, u_obs) -> [observer] -> (a_hat, F_hat)
-//   z' = g'(v) u_obs / M,   a_hat = z - g(v),   F_hat = a_hat sgn(v)
+//   z' = g'(v) u_obs / M,   a_hat = z - g(v),   F_hat = a_hat sgn(v)  (0 for |v| < dead band)
 //
 // u_obs is the controller's force command without F_hat: delayed by Td as it reaches
 // the body (the modified observer) or undelayed (the original, Fig. 3.5). In discrete
@@ -19,8 +19,10 @@ namespace sliderlab::control {
 
 class FrictionObserver final : public FrictionEstimator {
  public:
+  // velocity_deadband (m/s): F_hat = 0 while |v| < it (sgn with a dead band, against the
+  // chatter of a quantised velocity); 0 is the thesis' sgn(v)
   FrictionObserver(std::unique_ptr<ObserverFunction> g, double model_mass, double dt,
-                   double initial_estimate = 0.0);
+                   double initial_estimate = 0.0, double velocity_deadband = 0.0);
 
   // Starts at measured velocity v0 with a_hat = the initial estimate.
   void reset(double v0) override;
@@ -36,6 +38,7 @@ class FrictionObserver final : public FrictionEstimator {
   const double mass_;              // model M, kg
   const double dt_;                // s
   const double initial_estimate_;  // a_hat at reset, N
+  const double deadband_;          // m/s
   double z_ = 0;                   // N
   double v_ = 0;                   // last measured velocity, m/s
 };

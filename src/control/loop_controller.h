@@ -13,6 +13,14 @@ class LoopController {
   // called once per tick, in tick order
   virtual double step(double reference, double measured) = 0;
   virtual void reset() = 0;
+  // Anti-windup: the last step's command took effect only as `actual` (an actuator
+  // limit). The loop re-bases its state as if its input had been the one that gives
+  // `actual` and returns how much its reference would have had to change for that (the
+  // outer loop's own correction); 0 where its command does not depend on the input now.
+  virtual double condition(double actual) {
+    (void)actual;
+    return 0.0;
+  }
 };
 
 }  // namespace sliderlab::control

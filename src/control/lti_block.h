@@ -32,6 +32,11 @@ class LtiBlock {
     return y;
   }
   void reset() { x_.setZero(); }
+  // the last advance() as if its input had been du larger (anti-windup's re-basing)
+  void correct_last_advance(double du) {
+    if (order()) x_ += model_.bd * du;
+  }
+  double feedthrough() const { return model_.d; }  // D: y's direct share of u
   bool strictly_proper() const { return model_.d == 0.0; }
   int order() const { return static_cast<int>(model_.c.size()); }
 

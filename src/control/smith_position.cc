@@ -33,7 +33,19 @@ double SmithPositionController::step(double r_p, double p) {
   complement_.advance(v_cmd);
   t0v_.advance(window_.sum() * dt_);
   window_.push(v_cmd);
+  last_command_ = v_cmd;
   return v_cmd;
+}
+
+double SmithPositionController::condition(double actual) {
+  const double change = actual - last_command_;
+  window_.replace_newest(actual);
+  complement_.correct_last_advance(change);
+  last_command_ = actual;
+  if (change == 0.0 || c0p_.feedthrough() == 0.0) return 0.0;
+  const double error_change = change / c0p_.feedthrough();
+  c0p_.correct_last_advance(error_change);
+  return error_change;
 }
 
 void SmithPositionController::reset() {
@@ -41,6 +53,7 @@ void SmithPositionController::reset() {
   complement_.reset();
   t0v_.reset();
   window_.reset();
+  last_command_ = 0;
 }
 
 }  // namespace sliderlab::control

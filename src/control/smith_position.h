@@ -21,6 +21,8 @@ class SmithPositionController final : public LoopController {
                           int model_delay_ticks, double dt);
   double step(double r_p, double p) override;
   void reset() override;
+  // the predictor's models take `actual` as the command they were given
+  double condition(double actual) override;
 
   // (1 - T0v(s))/s with the common root at s = 0 removed
   static TransferFunction one_minus_over_s(const TransferFunction& t0v);
@@ -30,7 +32,8 @@ class SmithPositionController final : public LoopController {
   LtiBlock complement_;  // (1 - T0v)/s
   LtiBlock t0v_;         // T0v on the window sum
   DelayLine window_;
-  const double dt_;  // s
+  const double dt_;          // s
+  double last_command_ = 0;  // m/s
 };
 
 }  // namespace sliderlab::control

@@ -21,12 +21,16 @@ class SmithVelocityController final : public LoopController {
                           double dt);
   double step(double v_ref, double v) override;
   void reset() override;
+  // the window (the model's input) holds `actual`; C0v's state follows the error that
+  // gives it when C0v has a direct term
+  double condition(double actual) override;
 
  private:
   LtiBlock c0v_;
   DelayLine window_;
   const double mass_;  // model M, kg
   const double dt_;    // s
+  double last_u_ = 0;  // the last command, N
 };
 
 }  // namespace sliderlab::control

@@ -21,6 +21,10 @@ std::array<double TraceRow::*, kTraceColumns.size()> row_fields() {
           &TraceRow::F_comp};
 }
 
+std::array<double TraceRow::*, kTraceExtraColumns.size()> extra_fields() {
+  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas, &TraceRow::v_meas};
+}
+
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> cells;
   size_t start = 0;
@@ -35,21 +39,23 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
-std::string trace_header() {
+std::string trace_header(TraceExtras extras) {
   std::string header;
   for (size_t i = 0; i < kTraceColumns.size(); ++i) {
     if (i) header += ',';
     header += kTraceColumns[i];
   }
+  for (size_t i = 0; i < kTraceExtraColumns.size(); ++i)
+    if (extras & kTraceExtraGroup[i]) (header += ',') += kTraceExtraColumns[i];
   header += '\n';
   return header;
 }
 
-TraceWriter::TraceWriter(const std::filesystem::path& path, long every)
-    : file_(path), every_(every), chunk_(kTraceChunkBytes + kTraceRowMaxBytes) {
+TraceWriter::TraceWriter(const std::filesystem::path& path, long every, TraceExtras extras)
+    : file_(path), every_(every), chunk_(kTraceChunkBytes + kTraceRowMaxBytes), formatter_(extras) {
   if (every < 1)
     throw std::invalid_argument(path.string() + ": a trace keeps every N-th row for N >= 1");
-  file_.stream() << trace_header();
+  file_.stream() << trace_header(extras);
 }
 
 void TraceWriter::add(const TraceRow& row, double) {
@@ -81,29 +87,38 @@ void TraceWriter::commit() {
 }
 
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
-  TraceWriter writer(path);
+  TraceWriter writer(path, 1, trace.extras);
   for (const TraceRow& row : trace.rows) writer.add(row, 0.0);
   writer.commit();
+}
+
+char* TraceRowFormatter::append_cell(char* out, double value, Cell& last) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
+  if (last.size != 0 && last.bits == bits) {
+    // the same bits as the row above: the same shortest digits
+    std::memcpy(out, last.text.data(), last.size);
+    return out + last.size;
+  }
+  char* const end = std::to_chars(out, out + kCellMaxBytes, value).ptr;
+  last.bits = bits;
+  last.size = static_cast<std::uint8_t>(end - out);
+  std::memcpy(last.text.data(), out, last.size);
+  return end;
 }
 
 char* TraceRowFormatter::append(char* out, const TraceRow& row) {
   const auto fields = row_fields();
   for (size_t i = 0; i < fields.size(); ++i) {
     if (i) *out++ = ',';
-    const double value = row.*fields[i];
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
-    Cell& last = last_[i];
-    if (last.size != 0 && last.bits == bits) {
-      // the same bits as the row above: the same shortest digits
-      std::memcpy(out, last.text.data(), last.size);
-      out += last.size;
-      continue;
+    out = append_cell(out, row.*fields[i], last_[i]);
+  }
+  if (extras_) {
+    const auto extra = extra_fields();
+    for (size_t i = 0; i < extra.size(); ++i) {
+      if (!(extras_ & kTraceExtraGroup[i])) continue;
+      *out++ = ',';
+      out = append_cell(out, row.*extra[i], last_[fields.size() + i]);
     }
-    char* const end = std::to_chars(out, out + kCellMaxBytes, value).ptr;
-    last.bits = bits;
-    last.size = static_cast<std::uint8_t>(end - out);
-    std::memcpy(last.text.data(), out, last.size);
-    out = end;
   }
   *out++ = '\n';
   return out;
@@ -124,15 +139,36 @@ Trace read_trace_csv(const std::filesystem::path& path) {
     for (size_t k = 0; k < j; ++k)
       if (header[j] == header[k])
         throw fail(1, "column '" + std::string(header[j]).substr(0, 40) + "' appears twice");
-  // every column: a trace without one would replay as if that signal were zero
-  std::array<int, kTraceColumns.size()> column_of{};
-  for (size_t i = 0; i < kTraceColumns.size(); ++i) {
-    column_of[i] = -1;
+  const auto find = [&](std::string_view name) {
     for (size_t j = 0; j < header.size(); ++j)
-      if (header[j] == kTraceColumns[i]) column_of[i] = static_cast<int>(j);
-    if (column_of[i] < 0) throw fail(1, "missing column '" + std::string(kTraceColumns[i]) + "'");
+      if (header[j] == name) return static_cast<int>(j);
+    return -1;
+  };
+  // every base column: a trace without one would replay as if that signal were zero
+  struct Column {
+    std::string_view name;
+    double TraceRow::*field;
+    int cell;
+  };
+  std::vector<Column> columns;
+  for (size_t i = 0; i < kTraceColumns.size(); ++i) {
+    columns.push_back({kTraceColumns[i], fields[i], find(kTraceColumns[i])});
+    if (columns.back().cell < 0)
+      throw fail(1, "missing column '" + std::string(kTraceColumns[i]) + "'");
   }
   Trace trace;
+  // an optional group only whole
+  const auto extra = extra_fields();
+  for (const TraceExtras group : {kTraceLimiter, kTraceSensor}) {
+    bool whole = true;
+    for (size_t i = 0; i < extra.size(); ++i)
+      if (kTraceExtraGroup[i] == group) whole = whole && find(kTraceExtraColumns[i]) >= 0;
+    if (!whole) continue;
+    trace.extras |= group;
+    for (size_t i = 0; i < extra.size(); ++i)
+      if (kTraceExtraGroup[i] == group)
+        columns.push_back({kTraceExtraColumns[i], extra[i], find(kTraceExtraColumns[i])});
+  }
   size_t line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
@@ -143,16 +179,15 @@ Trace read_trace_csv(const std::filesystem::path& path) {
       throw fail(line_number, "expected " + std::to_string(header.size()) + " cells, found " +
                                   std::to_string(cells.size()));
     TraceRow row;
-    for (size_t i = 0; i < fields.size(); ++i) {
-      if (column_of[i] < 0) continue;
-      const std::string_view cell = cells[static_cast<size_t>(column_of[i])];
+    for (const Column& column : columns) {
+      const std::string_view cell = cells[static_cast<size_t>(column.cell)];
       double value = 0;
       const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), value);
       if (result.ec != std::errc() || result.ptr != cell.data() + cell.size() ||
           !std::isfinite(value))
-        throw fail(line_number, "column '" + std::string(kTraceColumns[i]) +
+        throw fail(line_number, "column '" + std::string(column.name) +
                                     "': not a finite number: '" + std::string(cell) + "'");
-      row.*fields[i] = value;
+      row.*column.field = value;
     }
     if (!trace.rows.empty() && row.t <= trace.rows.back().t)
       throw fail(line_number, "time does not increase");

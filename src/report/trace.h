@@ -35,13 +35,30 @@ struct TraceRow {
   double a_hat = 0;      // observer's Coulomb level estimate, N
   double d = 0;          // external disturbance force, N
   double F_comp = 0;     // compensation acting on the body at t, N
+  // optional columns (TraceExtras), zero when their feature is off
+  double limiter_in = 0;   // force asked of the actuator limiter: u plus F_hat at the command, N
+  double limiter_out = 0;  // force that left the limiter, N
+  double p_meas = 0;       // position as the sensor gives it to controller and observer, m
+  double v_meas = 0;       // velocity the controller and observer use, m/s
 };
 
 inline constexpr std::array<std::string_view, 13> kTraceColumns = {
     "t", "r_p", "r_v", "v_ref", "p", "v", "u", "u_delayed", "F", "F_hat", "a_hat", "d", "F_comp"};
 
+// Optional column groups, after the base columns in this order, written only when their
+// feature is on: a run without them keeps its bytes. A bit set of the groups below.
+using TraceExtras = unsigned;
+inline constexpr TraceExtras kTraceLimiter = 1;  // limiter_in, limiter_out
+inline constexpr TraceExtras kTraceSensor = 2;   // p_meas, v_meas
+inline constexpr std::array<std::string_view, 4> kTraceExtraColumns = {"limiter_in", "limiter_out",
+                                                                       "p_meas", "v_meas"};
+// the group of each extra column
+inline constexpr std::array<TraceExtras, 4> kTraceExtraGroup = {kTraceLimiter, kTraceLimiter,
+                                                                kTraceSensor, kTraceSensor};
+
 struct Trace {
   std::vector<TraceRow> rows;
+  TraceExtras extras = 0;  // the optional groups the rows carry
 };
 
 // Receives a run's rows as they are made, each with the rig friction's break-away force
@@ -66,11 +83,12 @@ class TraceSinks : public TraceSink {
 };
 
 // The CSV header line, with its '\n' (rows: TraceRowFormatter below).
-std::string trace_header();
+std::string trace_header(TraceExtras extras = 0);
 
 // The longest shortest form of a double ("-2.2250738585072014e-308" is 24) and of a row.
 inline constexpr std::size_t kCellMaxBytes = 32;
-inline constexpr std::size_t kTraceRowMaxBytes = kTraceColumns.size() * (kCellMaxBytes + 1);
+inline constexpr std::size_t kTraceRowMaxBytes =
+    (kTraceColumns.size() + kTraceExtraColumns.size()) * (kCellMaxBytes + 1);
 inline constexpr std::size_t kTraceChunkBytes = 64 * 1024;  // written to the file at a time
 
 // Rows of the CSV form, one at a time, into a caller's buffer: the cells of
@@ -80,6 +98,7 @@ inline constexpr std::size_t kTraceChunkBytes = 64 * 1024;  // written to the fi
 // conversions. For a writer that streams a trace as it runs as well as for the file.
 class TraceRowFormatter {
  public:
+  explicit TraceRowFormatter(TraceExtras extras = 0) : extras_(extras) {}
   // writes at most kTraceRowMaxBytes at out; returns the end of what it wrote
   char* append(char* out, const TraceRow& row);
 
@@ -89,7 +108,9 @@ class TraceRowFormatter {
     std::uint8_t size = 0;  // 0: nothing cached yet
     std::array<char, kCellMaxBytes> text{};
   };
-  std::array<Cell, kTraceColumns.size()> last_{};
+  char* append_cell(char* out, double value, Cell& last);
+  TraceExtras extras_;
+  std::array<Cell, kTraceColumns.size() + kTraceExtraColumns.size()> last_{};
 };
 
 // Streams trace.csv to a temporary beside path as rows arrive; commit() renames it into
@@ -98,7 +119,7 @@ class TraceRowFormatter {
 // row, so the file still spans the run.
 class TraceWriter : public TraceSink {
  public:
-  explicit TraceWriter(const std::filesystem::path& path, long every = 1);
+  explicit TraceWriter(const std::filesystem::path& path, long every = 1, TraceExtras extras = 0);
   void add(const TraceRow& row, double breakaway) override;
   // writes the held last row, flushes and renames; throws std::runtime_error on failure
   void commit();
@@ -118,6 +139,7 @@ class TraceWriter : public TraceSink {
 
 void write_trace_csv(const Trace& trace, const std::filesystem::path& path);
 
+// The base columns must all be there; an optional group is read when all its columns are.
 // Throws std::runtime_error("PATH:LINE: what") on a missing file, a missing column,
 // a non-numeric or non-finite cell, or times that do not increase.
 Trace read_trace_csv(const std::filesystem::path& path);

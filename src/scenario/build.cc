@@ -34,26 +34,28 @@ int ticks_of(double seconds, double dt) {
 std::unique_ptr<control::ForceController> make_controller(const Scenario& s) {
   if (s.controller_type == ControllerType::open_loop)
     return std::make_unique<sim::OpenLoopDrive>(s.drive);
-  const int model_ticks = ticks_of(s.controller_delay(), s.dt);
+  // the loops run at the controller's sample: designs discretised there
+  const double ts = s.controller_sample_time();
+  const int model_ticks = ticks_of(s.controller_delay(), ts);
   std::unique_ptr<control::LoopController> position, velocity;
   switch (s.controller_type) {
     case ControllerType::smith: {
       const std::vector<DesignedLoop> loops = design_loops(s);
       const control::LoopDesign& v = loops.front().design;
       velocity = std::make_unique<control::SmithVelocityController>(v.C0, s.controller_mass(),
-                                                                    model_ticks, s.dt);
+                                                                    model_ticks, ts);
       if (s.position_mode())
         position = std::make_unique<control::SmithPositionController>(loops.back().design.C0, v.T0,
-                                                                      model_ticks, s.dt);
+                                                                      model_ticks, ts);
       break;
     }
     case ControllerType::p_p:
     case ControllerType::pi_pi:
       velocity = std::make_unique<control::FeedbackLoop>(baseline_controller(s, s.velocity_loop),
-                                                         baseline_force_scale(s), s.dt);
+                                                         baseline_force_scale(s), ts);
       if (s.position_mode())
         position = std::make_unique<control::FeedbackLoop>(baseline_controller(s, s.position_loop),
-                                                           1.0, s.dt);
+                                                           1.0, ts);
       break;
     case ControllerType::open_loop:
       break;
@@ -69,12 +71,14 @@ std::unique_ptr<control::FrictionEstimator> make_observer(const Scenario& s) {
                                                            s.observer_n};
       return std::make_unique<control::FrictionObserver>(
           control::find_observer_function(s.observer_function)->make(parameters),
-          s.controller_mass(), s.dt, s.observer_initial_estimate);
+          s.controller_mass(), s.controller_sample_time(), s.observer_initial_estimate,
+          s.observer_velocity_deadband);
     }
     case ObserverType::fixed: {
       // the identified law is the rig's own, built a second time (it holds no state)
       return std::make_unique<control::FixedCompensation>(
-          make_friction_model(s, friction::ZeroSpeedMode::naive), s.fixed_error, s.dt);
+          make_friction_model(s, friction::ZeroSpeedMode::naive), s.fixed_error,
+          s.controller_sample_time());
     }
   }
   return nullptr;
@@ -156,7 +160,22 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   setup.disturbance = sim::Signal(s.disturbance);
   setup.max_position = s.max_position;
   setup.max_velocity = s.max_velocity;
+  setup.sample_ratio = s.sample_ratio();
+  if (s.u_max) setup.actuator.u_max = *s.u_max;
+  if (s.slew_rate) setup.actuator.slew_rate = *s.slew_rate;
+  setup.actuator.anti_windup = s.anti_windup;
+  setup.sensor = s.sensor;
+  setup.sensor.seed = static_cast<std::uint64_t>(s.sensor_seed);
   return setup;
+}
+
+report::TraceExtras trace_extras(const Scenario& s) {
+  const bool limited = s.u_max || s.slew_rate;
+  return (limited ? report::kTraceLimiter : 0u) | (s.sensor.enabled() ? report::kTraceSensor : 0u);
+}
+
+int Scenario::sample_ratio() const {
+  return static_cast<int>(std::lround(controller_sample_time() / dt));
 }
 
 }  // namespace sliderlab::scenario

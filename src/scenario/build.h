@@ -34,4 +34,7 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& sce
 // Builds the loop from a validated scenario.
 sim::SimulationSetup build_simulation(const Scenario& scenario);
 
+// The trace's optional column groups the scenario's servo parts add (none by default).
+report::TraceExtras trace_extras(const Scenario& scenario);
+
 }  // namespace sliderlab::scenario

@@ -159,6 +159,29 @@ void add_loop(std::vector<Binding>& b, const std::string& section, LoopSpec Scen
               "baseline force = M C(e) (gains on 1/s) rather than C(e) (gains on 1/(M s))"));
 }
 
+// the actuator's limits and the sensor (sim/actuator_limits.h, sim/sensor.h)
+void add_servo_keys(std::vector<Binding>& b) {
+  b.push_back(field("actuator.u_max", &Scenario::u_max, "N",
+                    "force limit: u + F_hat is clamped to +-u_max (default: none)"));
+  b.push_back(field("actuator.slew_rate", &Scenario::slew_rate, "N/s",
+                    "slew-rate limit of the force (default: none)"));
+  b.push_back(field("actuator.anti_windup", &Scenario::anti_windup, "",
+                    "the loops' models and integrators see the limited command"));
+  using S = sim::SensorSpec;
+  b.push_back(field("sensor.resolution", &Scenario::sensor, &S::resolution, "m",
+                    "encoder step: p is read on the grid n * resolution (0: exact)"));
+  b.push_back(field("sensor.noise", &Scenario::sensor, &S::noise, "m",
+                    "standard deviation of Gaussian noise on p (0: none)"));
+  b.push_back(field("sensor.seed", &Scenario::sensor_seed, "", "the noise's seed"));
+  b.push_back(field("sensor.delay", &Scenario::sensor, &S::delay, "s",
+                    "measurement delay (a whole number of ticks)"));
+  b.push_back(field("sensor.velocity", &Scenario::sensor, &S::velocity, "",
+                    "velocity the loop uses: true | difference (of p over the sample) | "
+                    "filtered (the difference through a first-order low-pass)"));
+  b.push_back(field("sensor.velocity_cutoff", &Scenario::sensor, &S::velocity_cutoff, "Hz",
+                    "cut-off of the filtered difference"));
+}
+
 std::vector<Binding> make_bindings() {
   std::vector<Binding> b;
   b.push_back(field("scenario.name", &Scenario::name, "", "short name, used for output folders"));
@@ -196,6 +219,9 @@ std::vector<Binding> make_bindings() {
                     "the controllers' and the observer's model of M (default: plant.mass)"));
   b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
                     "the controller's model of Td (default: plant.delay)"));
+  b.push_back(field("controller.sample_time", &Scenario::sample_time, "s",
+                    "controller and observer sample, outputs held between samples: a whole "
+                    "number of scenario.dt (default: scenario.dt)"));
   add_loop(b, "velocity_loop", &Scenario::velocity_loop, "velocity loop", false);
   add_loop(b, "position_loop", &Scenario::position_loop, "position loop", true);
   b.push_back(field("observer.enabled", &Scenario::observer_enabled, "",
@@ -218,6 +244,9 @@ std::vector<Binding> make_bindings() {
                     "where F_hat acts: command (with u, through the delay) | actuator"));
   b.push_back(field("observer.initial_estimate", &Scenario::observer_initial_estimate, "N",
                     "a_hat at t = 0"));
+  b.push_back(field("observer.velocity_deadband", &Scenario::observer_velocity_deadband, "m/s",
+                    "F_hat = 0 while |v| is below this (0: the thesis' sgn(v))"));
+  add_servo_keys(b);
   add_signal(b, "position_reference", &Scenario::position_reference, "m", "position demand r_p");
   add_signal(b, "velocity_reference", &Scenario::velocity_reference, "m/s",
              "velocity demand r_v (in position control added to the position loop's output)");

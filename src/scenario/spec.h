@@ -134,6 +134,15 @@ struct Scenario {
   double max_position = 1e3;      // m
   double max_velocity = 1e3;      // m/s
 
+  // a real servo, every part off by default (sim/actuator_limits.h, sim/sensor.h)
+  std::optional<double> sample_time;  // controller and observer sample, s (default: dt)
+  std::optional<double> u_max;        // actuator force limit, N (default: none)
+  std::optional<double> slew_rate;    // actuator slew-rate limit, N/s (default: none)
+  bool anti_windup = true;            // the loops' models see the limited command
+  sim::SensorSpec sensor;
+  double sensor_seed = 1;                 // a whole number, for sim::SensorSpec::seed
+  double observer_velocity_deadband = 0;  // m/s
+
   // every key with its final value, as INI text (for the run's record)
   std::string resolved_ini;
   // every key some source gave (defaults excluded) -> that source, for unused.h
@@ -142,6 +151,9 @@ struct Scenario {
   bool position_mode() const { return control_mode == ControlMode::position; }
   double controller_mass() const { return model_mass.value_or(mass); }
   double controller_delay() const { return model_delay.value_or(delay); }
+  double controller_sample_time() const { return sample_time.value_or(dt); }
+  // controller sample / physics tick (a whole number once validated)
+  int sample_ratio() const;
 };
 
 }  // namespace sliderlab::scenario

@@ -76,6 +76,46 @@ void validate_observer(const Scenario& s, const Sources& sources) {
   sources.require(s.observer_n > 0, "observer.n", "must be > 0");
 }
 
+// a whole number of ticks of `tick`, >= 1
+bool whole_multiple(double seconds, double tick) {
+  const double ratio = seconds / tick;
+  return ratio >= 1 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(1.0, ratio);
+}
+
+void validate_servo(const Scenario& s, const Sources& sources) {
+  if (s.sample_time) {
+    const double ts = *s.sample_time;
+    sources.require(std::isfinite(ts) && whole_multiple(ts, s.dt), "controller.sample_time",
+                    util::shortest_decimal(ts) +
+                        " s is not a whole multiple (>= 1) of "
+                        "scenario.dt = " +
+                        util::shortest_decimal(s.dt) + " s");
+    sources.require(s.controller_delay() == 0 || whole_multiple(s.controller_delay(), ts),
+                    "controller.sample_time",
+                    "the controller's model delay " + util::shortest_decimal(s.controller_delay()) +
+                        " s is not a whole number of samples of " + util::shortest_decimal(ts) +
+                        " s");
+  }
+  if (s.u_max) sources.require(*s.u_max > 0, "actuator.u_max", "must be > 0");
+  if (s.slew_rate) sources.require(*s.slew_rate > 0, "actuator.slew_rate", "must be > 0");
+  if ((s.u_max || s.slew_rate) && s.observer_enabled)
+    sources.require(s.compensation == sim::CompensationPlacement::command,
+                    s.u_max ? "actuator.u_max" : "actuator.slew_rate",
+                    "the limit acts on u + F_hat at the command: needs observer.compensation = "
+                    "command");
+  const sim::SensorSpec& sensor = s.sensor;
+  sources.require(sensor.resolution >= 0, "sensor.resolution", "must be >= 0");
+  sources.require(sensor.noise >= 0, "sensor.noise", "must be >= 0");
+  sources.require(s.sensor_seed >= 0 && s.sensor_seed <= 9007199254740992.0 &&
+                      s.sensor_seed == std::floor(s.sensor_seed),
+                  "sensor.seed", "must be a whole number from 0 to 2^53");
+  require_delay_ticks(sensor.delay, s.dt, sources, "sensor.delay");
+  if (sensor.velocity == sim::VelocitySource::filtered)
+    sources.require(sensor.velocity_cutoff > 0, "sensor.velocity_cutoff",
+                    "must be > 0 for sensor.velocity = filtered");
+  sources.require(s.observer_velocity_deadband >= 0, "observer.velocity_deadband", "must be >= 0");
+}
+
 }  // namespace
 
 void validate(const Scenario& s, const Sources& src) {
@@ -102,6 +142,7 @@ void validate(const Scenario& s, const Sources& src) {
   }
   validate_friction(s, src);
   validate_observer(s, src);
+  validate_servo(s, src);
   if (s.controller_type == ControllerType::p_p || s.controller_type == ControllerType::pi_pi)
     for (const auto& [section, loop] : {std::pair{"velocity_loop", &s.velocity_loop},
                                         std::pair{"position_loop", &s.position_loop}}) {

@@ -18,6 +18,10 @@ Simulation::Simulation(SimulationSetup setup)
   ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
   if (setup_.observer) setup_.observer->reset(rig_->velocity());
+  if (setup_.actuator.enabled())
+    limiter_.emplace(setup_.actuator, setup_.rig.dt * setup_.sample_ratio);
+  if (setup_.sensor.enabled())
+    sensor_.emplace(setup_.sensor, setup_.rig.dt, setup_.rig.dt * setup_.sample_ratio);
 }
 
 long Simulation::planned_ticks(double duration, double dt) {
@@ -41,16 +45,8 @@ bool Simulation::tick(report::TraceSink& sink) {
   row.r_v = setup_.velocity_reference(t);
   row.d = setup_.disturbance(t);
 
-  if (setup_.observer && tick_ > 0) {
-    const bool delayed = setup_.observer_input == ObserverInput::delayed;
-    setup_.observer->update(row.v, delayed ? last_u_delayed_ : last_u_);
-  }
-  const double f_hat = setup_.observer ? setup_.observer->f_hat() : 0.0;
-  row.a_hat = setup_.observer ? setup_.observer->a_hat() : 0.0;
-  row.F_hat = f_hat;
-
-  row.u = setup_.controller->command({t, row.p, row.v, row.r_p, row.r_v});
-  row.v_ref = setup_.controller->velocity_reference();
+  control(row);
+  const double f_hat = row.F_hat;
   row.u_delayed = command_line_.push(row.u);
   const double compensation = setup_.compensate ? f_hat : 0.0;
   const double compensation_delayed = compensation_line_.push(compensation);
@@ -121,6 +117,8 @@ class Collector : public report::TraceSink {
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
+  result.trace.extras =
+      (limiter_ ? report::kTraceLimiter : 0u) | (sensor_ ? report::kTraceSensor : 0u);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
   result.diverged = end.diverged;

@@ -22,7 +22,9 @@
 #include "control/friction_estimator.h"
 #include "report/metrics.h"
 #include "report/trace.h"
+#include "sim/actuator_limits.h"
 #include "sim/rig.h"
+#include "sim/sensor.h"
 #include "sim/signal.h"
 #include "util/enum_codec.h"
 
@@ -60,6 +62,12 @@ struct SimulationSetup {
   Signal disturbance;
   double max_position = 1e3;  // |p| beyond this counts as divergence, m
   double max_velocity = 1e3;  // m/s
+  // a real servo's parts, each off by default: the controller and the observer run every
+  // sample_ratio ticks (their outputs held between), read the sensor, and command
+  // through the limiter
+  int sample_ratio = 1;  // controller sample time / dt
+  ActuatorLimitSpec actuator;
+  SensorSpec sensor;
 };
 
 // How a streamed run ended.
@@ -109,6 +117,18 @@ class Simulation {
   double last_u_ = 0;          // u_{k-1}
   double last_u_delayed_ = 0;  // u_{k-1-N}
   std::string divergence_;
+  // ---- the servo's parts (sim/servo_tick.cc) ----
+  struct Held {
+    double u = 0, v_ref = 0, f_hat = 0, a_hat = 0, limiter_in = 0, limiter_out = 0;
+    double observer_input = 0;  // sum of the observer's input over the sample's ticks, N
+    int observer_ticks = 0;
+  };
+  // the controller's part of the tick: at a sample measure, observe, command, limit; the
+  // held values otherwise
+  void control(report::TraceRow& row);
+  std::optional<ActuatorLimiter> limiter_;
+  std::optional<Sensor> sensor_;
+  Held held_;
 };
 
 }  // namespace sliderlab::sim

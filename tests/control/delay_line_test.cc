@@ -62,5 +62,20 @@ TEST(DelayLine, RunningSumErrorStaysBoundedOverLongRuns) {
   EXPECT_NEAR(line.sum(), exact, 4.0 * n * 2.2e-16 * magnitude);
 }
 
+TEST(DelayLine, ReplacingTheNewestSampleChangesItsOutputAndTheSum) {
+  DelayLine line(3);
+  line.push(1.0);
+  line.push(2.0);
+  line.push(4.0);
+  line.replace_newest(8.0);  // anti-windup: the last push took effect as 8
+  EXPECT_EQ(line.sum(), 11.0);
+  EXPECT_EQ(line.push(0.0), 1.0);
+  EXPECT_EQ(line.push(0.0), 2.0);
+  EXPECT_EQ(line.push(0.0), 8.0);
+  DelayLine none(0);
+  none.replace_newest(5.0);  // no window: nothing held
+  EXPECT_EQ(none.sum(), 0.0);
+}
+
 }  // namespace
 }  // namespace sliderlab::control

@@ -113,5 +113,45 @@ TEST_F(TraceFile, ReadingRejectsTimesThatDoNotIncrease) {
   EXPECT_THROW(read_trace_csv(path("trace.csv")), std::runtime_error);
 }
 
+// the optional groups: written only when asked for, read back with their bits, and a
+// trace without them is still read (its extras empty)
+TEST_F(TraceFile, OptionalColumnGroupsRoundTripAndStayOutWhenOff) {
+  Trace trace;
+  trace.extras = kTraceLimiter | kTraceSensor;
+  for (int i = 0; i < 4; ++i) {
+    TraceRow row;
+    row.t = 0.001 * i;
+    row.limiter_in = kAwkward[i];
+    row.limiter_out = kAwkward[i + 1];
+    row.p_meas = kAwkward[i + 2];
+    row.v_meas = kAwkward[i + 3];
+    trace.rows.push_back(row);
+  }
+  write_trace_csv(trace, path("extra.csv"));
+  const std::string bytes = bytes_of(path("extra.csv"));
+  EXPECT_EQ(bytes.substr(0, bytes.find('\n') + 1), trace_header(trace.extras));
+  EXPECT_NE(bytes.find(",limiter_in,limiter_out,p_meas,v_meas\n"), std::string::npos);
+  const Trace read = read_trace_csv(path("extra.csv"));
+  EXPECT_EQ(read.extras, trace.extras);
+  for (size_t i = 0; i < read.rows.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].limiter_in),
+              std::bit_cast<std::uint64_t>(trace.rows[i].limiter_in));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].v_meas),
+              std::bit_cast<std::uint64_t>(trace.rows[i].v_meas));
+  }
+  write_trace_csv(read, path("again.csv"));
+  EXPECT_EQ(bytes_of(path("again.csv")), bytes);
+  // one group only, and none: the base header alone
+  trace.extras = kTraceSensor;
+  write_trace_csv(trace, path("sensor.csv"));
+  EXPECT_EQ(read_trace_csv(path("sensor.csv")).extras, kTraceSensor);
+  EXPECT_EQ(bytes_of(path("sensor.csv")).find("limiter"), std::string::npos);
+  trace.extras = 0;
+  write_trace_csv(trace, path("base.csv"));
+  EXPECT_EQ(read_trace_csv(path("base.csv")).extras, 0u);
+  EXPECT_EQ(bytes_of(path("base.csv")).substr(0, trace_header().size()), trace_header());
+  EXPECT_EQ(trace_header().find("p_meas"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sliderlab::report
