@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cli/command_line.h"
+#include "cli/design_discrete.h"
 #include "cli/exit_codes.h"
 #include "control/design.h"
 #include "scenario/loop_models.h"
@@ -237,7 +238,8 @@ po::options_description design_options() {
       ("alpha5", po::value<double>(), "second free coefficient of Q's denominator")
       ("wd", po::value<double>(), "sinusoidal disturbance frequency, rad/s")
       ("loop", po::value<std::string>()->default_value("velocity"), util::enum_choices<scenario::LoopRole>().c_str())
-      ("json", "one JSON object per loop");
+      ("json", "one JSON object per loop")
+      ("discrete", "with a scenario: each loop's difference equations at controller.sample_time");
   // clang-format on
   return desc;
 }
@@ -313,11 +315,16 @@ int design_main(const std::vector<std::string>& args) {
     if (line.file)
       throw UsageError("'" + *line.file + "': a design from flags (--" + *flag +
                        ") takes no scenario; a scenario takes loop keys, e.g. --velocity_loop.K");
+    if (vm.count("discrete")) throw UsageError("--discrete needs a scenario (its sample time)");
     print_smith(out, {design_from_flags(vm)}, json);
   } else {
     scenario::LoadOptions load;
     load.command_line = line.scenario_keys;
-    print_scenario_design(out, scenario::load(*line.file, load), json);
+    const scenario::Scenario s = scenario::load(*line.file, load);
+    if (vm.count("discrete"))
+      print_discrete_design(out, s, json);
+    else
+      print_scenario_design(out, s, json);
   }
   std::cout << out.str();
   return kExitOk;

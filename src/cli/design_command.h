@@ -1,6 +1,6 @@
 // `sliderlab design`: prints the controllers a run uses, or one Smith design from flags.
 //
-//   sliderlab design SCENARIO [--json] [--section.key=value ...]
+//   sliderlab design SCENARIO [--json] [--discrete] [--section.key=value ...]
 //   sliderlab design --objective TEXT --K X --delay X [--alpha4 X] [--alpha5 X] [--wd X]
 //                    [--loop velocity|position] [--json]
 //

@@ -40,8 +40,7 @@ class LtiBlock {
   bool strictly_proper() const { return model_.d == 0.0; }
   int order() const { return static_cast<int>(model_.c.size()); }
 
- private:
-  // the zero-order-hold image of the realisation
+  // the zero-order-hold image of the realisation (difference_equation.h prints it)
   struct Discrete {
     Eigen::MatrixXd ad;
     Eigen::VectorXd bd;
@@ -50,6 +49,7 @@ class LtiBlock {
   };
   static Discrete discretise(const TransferFunction& tf, double dt);
 
+ private:
   const Discrete model_;
   Eigen::VectorXd x_;
 };

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -151,6 +152,27 @@ TEST_F(DesignCommand, UsageErrorsExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.err.rfind("sliderlab design: ", 0), 0u) << args << ": " << r.err;
   }
+}
+
+// --discrete: the loops' difference equations at the controller's sample time, as the run
+// executes them: 4.1's gains are static (u = M Kv e, v_cmd = Kp e), the window gains are
+// Ts/M and Ts, and (1 - T0v)/s = 1/(s + 1) held over Ts is Ts-exact: b1 = 1 - e^-Ts.
+TEST_F(DesignCommand, DiscretePrintsEachLoopsDifferenceEquationsAtTheSampleTime) {
+  const std::string k41 = "scenarios/thesis/4_1_step.ini";
+  const CommandResult text =
+      sliderlab("design " + k41 + " --discrete --controller.sample_time=0.002");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("u[k] = 5 e[k]"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("w[k] = 0.0004 (u[k-1] + ... + u[k-100])"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("v_cmd[k] = 3 e[k]"), std::string::npos) << text.out;
+  const auto loops = design_json(k41 + " --discrete --controller.sample_time=0.002");
+  ASSERT_EQ(loops.size(), 2u);
+  EXPECT_EQ(loops[0]["window_samples"], 100);
+  EXPECT_NEAR(loops[1]["window_gain"].get<double>(), 0.002, kRounding);
+  expect_coefficients(loops[1]["equations"]["q"]["b"], {0.0, 1 - std::exp(-0.002)}, "q b");
+  expect_coefficients(loops[1]["equations"]["q"]["a"], {1.0, -std::exp(-0.002)}, "q a");
+  EXPECT_EQ(sliderlab("design --objective step --K 1 --delay 0.2 --discrete").exit_code, 2);
 }
 
 }  // namespace
