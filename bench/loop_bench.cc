@@ -1,5 +1,7 @@
 // Ticks per second of the whole loop (rig + friction + cascade + observer + trace)
-// against a bare one-body Bullet step. Compare items_per_second of the two.
+// against a bare one-body Bullet step. Compare items_per_second of the two; the servo
+// variant adds an encoder with noise, a filtered difference velocity, a sensor delay and
+// force and slew limits (one controller sample per physics tick, the dearest case).
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -49,5 +51,22 @@ void WholeLoopScenario41(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kTicks);
 }
 BENCHMARK(WholeLoopScenario41)->Unit(benchmark::kMillisecond);
+
+void WholeLoopScenario41WithSensorsAndLimits(benchmark::State& state) {
+  sliderlab::scenario::LoadOptions options;
+  options.command_line = {"--sensor.resolution=1e-6",    "--sensor.noise=2e-7",
+                          "--sensor.delay=0.002",        "--sensor.velocity=filtered",
+                          "--sensor.velocity_cutoff=50", "--actuator.u_max=20",
+                          "--actuator.slew_rate=2000"};
+  const auto scenario =
+      sliderlab::scenario::load(SLIDERLAB_SOURCE_DIR "/scenarios/thesis/4_1_step.ini", options);
+  for (auto _ : state) {
+    const auto result =
+        sliderlab::sim::Simulation(sliderlab::scenario::build_simulation(scenario)).run();
+    benchmark::DoNotOptimize(result.trace.rows.back().p_meas);
+  }
+  state.SetItemsProcessed(state.iterations() * kTicks);
+}
+BENCHMARK(WholeLoopScenario41WithSensorsAndLimits)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -66,7 +66,8 @@ std::string observer_key_unused(const Scenario& s, const std::string& name) {
   const bool adaptive = s.observer_type == ObserverType::adaptive;
   if (name == "fixed_error")
     return adaptive ? "observer.type = adaptive (fixed_error is for observer.type = fixed)" : "";
-  if (!among(name, {"function", "k", "mu", "n", "initial_estimate"})) return "";
+  if (!among(name, {"function", "k", "mu", "n", "initial_estimate", "velocity_deadband"}))
+    return "";
   if (!adaptive) return "observer.type = fixed uses the rig's own law, not g(v)";
   if (!among(name, {"k", "mu", "n"})) return "";
   const auto* function = control::find_observer_function(s.observer_function);
@@ -105,6 +106,17 @@ std::string loop_key_unused(const Scenario& s, LoopRole role, const std::string&
   return "";
 }
 
+// the servo's keys that only another key of theirs makes read
+std::string servo_key_unused(const Scenario& s, const std::string& key) {
+  if (key == "actuator.anti_windup" && !s.u_max && !s.slew_rate)
+    return "no actuator.u_max or actuator.slew_rate: nothing is limited";
+  if (key == "sensor.seed" && !(s.sensor.noise > 0)) return "sensor.noise = 0";
+  if (key == "sensor.velocity_cutoff" && s.sensor.velocity != sim::VelocitySource::filtered)
+    return "sensor.velocity = " + std::string(util::enum_name(s.sensor.velocity)) +
+           " (the cut-off is for filtered)";
+  return "";
+}
+
 // why the run of s leaves key unread, or ""
 std::string why_unused(const Scenario& s, const std::string& key) {
   const std::string section = section_of(key);
@@ -128,6 +140,7 @@ std::string why_unused(const Scenario& s, const std::string& key) {
   if (section == "disturbance") return signal_field_unused(s.disturbance, section, name);
   if (section == "observer") return observer_key_unused(s, name);
   if (section == "friction") return friction_key_unused(s, name);
+  if (section == "actuator" || section == "sensor") return servo_key_unused(s, key);
   if (key == "controller.model_delay" && open_loop) return open;
   if (key == "plant.gravity" && s.friction_given_as == FrictionGivenAs::force)
     return "friction.given_as = force (gravity sets the normal load of coefficients)";
