@@ -15,12 +15,8 @@ const std::vector<Case>& known_cases() {
       {"unmodified_observer",
        "observer on, integrating u(t) instead of u(t - Td)",
        {{"observer.enabled", "true"}, {"observer.input", "undelayed"}}},
-      // remedies for a quantised velocity (scenarios/studies/sensor_4_1.ini): 1.5 mm/s is
-      // one and a half steps of a 1 um encoder differenced over 1 ms
-      {"compensated_deadband",
-       "observer on, F_hat = 0 below 1.5 mm/s",
-       {{"observer.enabled", "true"}, {"observer.velocity_deadband", "0.0015"}}},
-      {"compensated_filtered",
+      // the remedy for a quantised velocity (scenarios/studies/sensor_4_1.ini)
+      {"filtered",
        "observer on, velocity the difference through a 20 Hz low-pass",
        {{"observer.enabled", "true"},
         {"sensor.velocity", "filtered"},

@@ -14,6 +14,8 @@ double GaussianSource::uniform_open() {
   return (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
 }
 
+// Box-Muller: two uniforms give two independent N(0, 1); log, sin and cos are libm's, as
+// every other function of the run is (the golden traces pin one toolchain)
 double GaussianSource::next() {
   if (has_spare_) {
     has_spare_ = false;

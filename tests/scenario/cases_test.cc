@@ -52,8 +52,7 @@ TEST(Cases, EachCaseGivesTheScenarioItsNamePromises) {
       {"compensated", "thesis", true, "delayed", "command"},
       {"compensated_actuator", "thesis", true, "delayed", "actuator"},
       {"unmodified_observer", "thesis", true, "undelayed", "command"},
-      {"compensated_deadband", "thesis", true, "delayed", "command"},
-      {"compensated_filtered", "thesis", true, "delayed", "command"},
+      {"filtered", "thesis", true, "delayed", "command"},
   };
   ASSERT_EQ(promises.size(), scenario::known_cases().size());
   for (const Promise& p : promises) {
@@ -67,9 +66,8 @@ TEST(Cases, EachCaseGivesTheScenarioItsNamePromises) {
     EXPECT_EQ(recorded(s, "position_loop.K"), "3") << p.name;
     EXPECT_EQ(recorded(s, "plant.delay"), "0.2") << p.name;
   }
-  EXPECT_EQ(load_case("compensated_deadband").observer_velocity_deadband, 0.0015);
-  EXPECT_EQ(recorded(load_case("compensated_filtered"), "sensor.velocity"), "filtered");
-  EXPECT_EQ(load_case("compensated").observer_velocity_deadband, 0.0);
+  EXPECT_EQ(recorded(load_case("filtered"), "sensor.velocity"), "filtered");
+  EXPECT_EQ(recorded(load_case("filtered"), "sensor.velocity_cutoff"), "20");
 }
 
 TEST(Cases, EveryKeyACaseSetsIsAScenarioKey) {
