@@ -15,6 +15,7 @@
 #include "cli/keys_command.h"
 #include "cli/merge_command.h"
 #include "cli/render_command.h"
+#include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "util/interrupt.h"
@@ -31,7 +32,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"run", run_main},         {"compare", compare_main}, {"sweep", sweep_main},
     {"keys", keys_main},       {"design", design_main},   {"friction", friction_main},
-    {"analyze", analyze_main}, {"merge", merge_main},
+    {"analyze", analyze_main}, {"merge", merge_main},     {"report", report_main},
 #ifdef SLIDERLAB_HAVE_RENDER
     {"render", render_main},
 #endif
@@ -48,6 +49,7 @@ void print_help() {
          "  design SCENARIO   the loops' internal controllers, closed loops, poles, residuals\n"
          "  analyze SCENARIO  margins, Nyquist curves and stability verdict of the loops\n"
          "  friction RIG      the rig's friction curve (and pre-sliding loop)\n"
+         "  report DIR        every scenario of a folder as one HTML page (figures, verdicts)\n"
 #ifdef SLIDERLAB_HAVE_RENDER
          "  render DIR...     replay run folders (or a compare folder) to PNG frames and mp4\n"
 #endif

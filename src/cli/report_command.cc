@@ -1,0 +1,167 @@
+#include "cli/report_command.h"
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+
+#include "cli/command_line.h"
+#include "cli/exit_codes.h"
+#include "cli/output_folder.h"
+#include "cli/report_sections.h"
+#include "cli/report_sweeps.h"
+#include "scenario/load.h"
+#include "sweep/manifest.h"
+#include "util/atomic_file.h"
+#include "util/interrupt.h"
+#include "util/progress.h"
+
+namespace sliderlab::cli {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+bool natural_less(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      size_t i_end = i, j_end = j;
+      while (i_end < a.size() && digit(a[i_end])) ++i_end;
+      while (j_end < b.size() && digit(b[j_end])) ++j_end;
+      // as numbers: the shorter run without leading zeros is the smaller
+      const std::string_view x = std::string_view(a).substr(i, i_end - i);
+      const std::string_view y = std::string_view(b).substr(j, j_end - j);
+      const std::string_view x_digits = x.substr(std::min(x.find_first_not_of('0'), x.size()));
+      const std::string_view y_digits = y.substr(std::min(y.find_first_not_of('0'), y.size()));
+      if (x_digits.size() != y_digits.size()) return x_digits.size() < y_digits.size();
+      if (x_digits != y_digits) return x_digits < y_digits;
+      i = i_end;
+      j = j_end;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j || (a.size() - i == b.size() - j && a < b);
+}
+
+std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment) {
+  (void)experiment;
+  return {};
+}
+
+namespace {
+
+struct ReportOptions {
+  fs::path dir;
+  fs::path out = "out/report";
+  bool quiet = false;
+  ReportRunOptions run;
+};
+
+po::options_description report_options() {
+  po::options_description d("report options");
+  d.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
+                                         "output folder (default out/report)")(
+      "render", po::bool_switch(), "also render each experiment's cases to OUT/<scenario>/render")(
+      "quiet,q", po::bool_switch(), "print nothing but errors");
+  return d;
+}
+
+void print_usage(const po::options_description& options) {
+  std::cout << "usage: sliderlab report DIR [options]\n\n"
+               "Runs every scenario DIR/*.ini as `compare` does (and the sweeps of\n"
+               "DIR/report_sweeps.cfg, the analysis of p-p and pi-pi baselines, with --render\n"
+               "a video) under OUT/<scenario>/, and writes OUT/index.html: one section per\n"
+               "experiment and a summary. The page opens from disk and fetches nothing.\n\n"
+            << options << "\nexit codes: 0 ok, 2 bad input, 1 failure\n";
+}
+
+std::optional<ReportOptions> parse(const std::vector<std::string>& args) {
+  const po::options_description options = report_options();
+  CommandLine line = parse_command_line(args, options, Positionals::files_only);
+  if (line.options.count("help")) {
+    print_usage(options);
+    return std::nullopt;
+  }
+  if (line.files.empty()) throw UsageError("missing DIR, a folder of scenario files (see --help)");
+  if (line.files.size() > 1)
+    throw UsageError("command line: unexpected argument '" + line.files[1] + "' (one DIR)");
+  ReportOptions o;
+  o.dir = line.files.front();
+  if (line.options.count("out")) o.out = line.options["out"].as<std::string>();
+  o.quiet = line.options["quiet"].as<bool>();
+  o.run.render = line.options["render"].as<bool>();
+#ifndef SLIDERLAB_HAVE_RENDER
+  if (o.run.render) throw UsageError("command line: --render: built without rendering");
+#endif
+  return o;
+}
+
+// the folder's scenario files, in natural order, each loaded (bad input stops here)
+std::vector<ReportExperiment> load_experiments(const fs::path& dir) {
+  std::error_code error;
+  if (!fs::is_directory(dir, error))
+    throw UsageError("command line: DIR: '" + dir.string() + "' is not a folder");
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error))
+    if (entry.path().extension() == ".ini" && entry.is_regular_file(error))
+      names.push_back(entry.path().filename().string());
+  if (error) throw UsageError(dir.string() + ": cannot be read: " + error.message());
+  if (names.empty()) throw UsageError(dir.string() + ": holds no scenario file (*.ini)");
+  std::sort(names.begin(), names.end(), natural_less);
+  const std::vector<ReportSweep> sweeps = load_report_sweeps(dir, names);
+  std::vector<ReportExperiment> experiments;
+  for (const std::string& name : names) {
+    ReportExperiment e{dir / name, fs::path(name).stem().string(), scenario::load(dir / name), {}};
+    if (safe_folder_name(e.stem) != e.stem)
+      throw UsageError(e.file.string() + ": the file name must be [A-Za-z0-9._+-] (its folder)");
+    for (const ReportSweep& sweep : sweeps)
+      if (sweep.scenario == name) e.sweeps.push_back(sweep);
+    experiments.push_back(std::move(e));
+  }
+  return experiments;
+}
+
+// every file the page links to is there: a missing one is a bug, not a page to keep
+void check_links(const std::string& html, const fs::path& out) {
+  for (const std::string& link : report::page_links(html))
+    if (link.front() != '#' && !fs::exists(out / link))
+      throw std::runtime_error("report: the page links to " + link + ", which was not written");
+}
+
+}  // namespace
+
+int report_main(const std::vector<std::string>& args) {
+  const std::optional<ReportOptions> options = parse(args);
+  if (!options) return kExitOk;
+  std::vector<ReportExperiment> experiments = load_experiments(options->dir);
+  OutputFolder folder(options->out);
+  const fs::path& out = folder.path();
+  folder.open();
+  report::Page page;
+  fs::path named = options->dir.lexically_normal();
+  if (named.filename().empty()) named = named.parent_path();
+  page.title = "sliderlab report: " + named.filename().string();
+  page.subtitle = "sliderlab " + sweep::build_version() + " report of " + options->dir.string() +
+                  ", " + std::to_string(experiments.size()) + " experiments" +
+                  (options->run.render ? ", with videos" : "");
+  util::Progress progress("report", experiments.size(), "experiments", {.quiet = options->quiet});
+  for (const ReportExperiment& e : experiments) {
+    util::throw_if_interrupted();
+    page.sections.push_back(report_experiment(e, out, options->run));
+    page.sections.back().claims = experiment_claims(e);
+    progress.advance();
+  }
+  progress.finish();
+  const std::string html = report::page_html(page);
+  check_links(html, out);
+  util::write_file_atomically(out / "index.html", html);
+  folder.commit();
+  if (!options->quiet)
+    std::cout << "report: " << experiments.size() << " experiments -> "
+              << (out / "index.html").string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace sliderlab::cli

@@ -1,0 +1,119 @@
+#include "cli/report_sweeps.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "cli/command_line.h"
+#include "sweep/grid.h"
+#include "sweep/sweep_error.h"
+
+namespace sliderlab::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string trimmed(const std::string& text) {
+  const size_t first = text.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+}
+
+bool is_plain_name(const std::string& name) {
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+}
+
+// the grid's size and shape, checked as `sweep` would check it
+void check_grid(ReportSweep& sweep, const std::string& where) {
+  if (sweep.grid.empty() || sweep.grid.size() > 2)
+    throw UsageError(where + ": grid: one or two axes, not " + std::to_string(sweep.grid.size()));
+  std::vector<sweep::Axis> axes;
+  try {
+    for (const std::string& word : sweep.grid)
+      axes.push_back(sweep::parse_axis(word, kMaxReportSweepPoints));
+    sweep.points = sweep::Grid(std::move(axes), false).size();
+  } catch (const sweep::SweepInputError& e) {
+    throw UsageError(where + ": grid: " + e.what());
+  }
+  if (sweep.points > kMaxReportSweepPoints)
+    throw UsageError(where + ": grid: " + std::to_string(sweep.points) +
+                     " points; a report sweep " + "runs at most " +
+                     std::to_string(kMaxReportSweepPoints));
+  if (sweep.overlay && (sweep.grid.size() != 1 || sweep.points > kMaxOverlayPoints))
+    throw UsageError(where + ": overlay: needs one axis of at most " +
+                     std::to_string(kMaxOverlayPoints) + " values");
+}
+
+}  // namespace
+
+std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std::string& source) {
+  std::vector<ReportSweep> sweeps;
+  std::vector<std::string> wheres;
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    const std::string where = source + ":" + std::to_string(number);
+    line = trimmed(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      std::istringstream words(line.back() == ']' ? line.substr(1, line.size() - 2) : "");
+      ReportSweep sweep;
+      std::string extra;
+      words >> sweep.scenario >> sweep.name >> extra;
+      if (sweep.scenario.empty() || !is_plain_name(sweep.name) || !extra.empty())
+        throw UsageError(where + ": a section is [SCENARIO.ini NAME], NAME of [A-Za-z0-9_-]");
+      for (const ReportSweep& earlier : sweeps)
+        if (earlier.scenario == sweep.scenario && earlier.name == sweep.name)
+          throw UsageError(where + ": [" + sweep.scenario + " " + sweep.name + "] is given twice");
+      sweeps.push_back(sweep);
+      wheres.push_back(where);
+      continue;
+    }
+    const size_t equals = line.find('=');
+    if (equals == std::string::npos)
+      throw UsageError(where + ": expected key = value or [SCENARIO.ini NAME]");
+    if (sweeps.empty()) throw UsageError(where + ": a key before the first [SCENARIO.ini NAME]");
+    const std::string key = trimmed(line.substr(0, equals));
+    const std::string value = trimmed(line.substr(equals + 1));
+    ReportSweep& sweep = sweeps.back();
+    if (key == "title") {
+      sweep.title = value;
+    } else if (key == "grid") {
+      sweep.grid.push_back(value);
+    } else if (key == "set") {
+      if (value.find('=') == std::string::npos || value.front() == '-')
+        throw UsageError(where + ": set: write section.key=value, not '" + value + "'");
+      sweep.set.push_back(value);
+    } else if (key == "overlay") {
+      if (value != "true" && value != "false")
+        throw UsageError(where + ": overlay: true or false, not '" + value + "'");
+      sweep.overlay = value == "true";
+    } else {
+      throw UsageError(where + ": unknown key '" + key + "' (title, grid, set, overlay)");
+    }
+  }
+  for (size_t i = 0; i < sweeps.size(); ++i) check_grid(sweeps[i], wheres[i]);
+  return sweeps;
+}
+
+std::vector<ReportSweep> load_report_sweeps(const fs::path& dir,
+                                            const std::vector<std::string>& scenario_files) {
+  const fs::path file = dir / kReportSweepsFile;
+  if (!fs::exists(file)) return {};
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw UsageError(file.string() + ": cannot be read");
+  std::vector<ReportSweep> sweeps = parse_report_sweeps(text.str(), file.string());
+  for (const ReportSweep& sweep : sweeps)
+    if (std::find(scenario_files.begin(), scenario_files.end(), sweep.scenario) ==
+        scenario_files.end())
+      throw UsageError(file.string() + ": [" + sweep.scenario + " " + sweep.name +
+                       "]: no such scenario in " + dir.string());
+  return sweeps;
+}
+
+}  // namespace sliderlab::cli
