@@ -7,6 +7,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libmuparser-dev
   libosmesa6-dev libpng-dev libstb-dev fonts-dejavu-core
   ffmpeg gnuplot-nox clang-format ccache
+  # the report page checked in a real headless browser (tests/report/report_browser_test.sh)
+  chromium
   # sweeps at scale: a single-node Slurm cluster for the tests, GNU parallel
   slurm-wlm munge parallel
   # GNU time and hyperfine, for the bench scripts

@@ -50,3 +50,11 @@ foreach(mode slurm_run slurm_sweep parallel_run parallel_sweep)
   set_tests_properties(cluster_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                        RESOURCE_LOCK sliderlab_cluster)
 endforeach()
+
+# The report page in a real headless browser (Debian's chromium): every image and video
+# resolves, no console message, the screenshot kept in build/artifacts/report.png. Exit 77
+# (skipped) without chromium.
+add_test(NAME report_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh
+                 $<TARGET_FILE:sliderlab> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/artifacts)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -218,7 +218,7 @@ report::Section report_experiment(const ReportExperiment& e, const fs::path& out
   const ScenarioHead head = scenario_head(read_text(e.file));
   report::Section section;
   section.id = e.stem;
-  section.title = (head.section.empty() ? "" : head.section + " ") + e.scenario.name;
+  section.title = (head.section.empty() ? "" : "section " + head.section + ": ") + e.scenario.name;
   section.description = e.scenario.description;
   section.comment = head.comment;
   section.figures = head.figures;

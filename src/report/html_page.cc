@@ -259,9 +259,13 @@ constexpr const char* kLoadScript = R"(<script>
       mark(img, img.complete && img.naturalWidth > 0 ? 'ok' : 'missing');
     });
     Array.prototype.forEach.call(document.querySelectorAll('video'), function (v) {
-      if (v.readyState >= 1) { mark(v, 'ok'); return; }
-      if (v.error) { mark(v, 'failed'); v.setAttribute('data-error', v.error.code); return; }
-      v.addEventListener('loadedmetadata', function () { mark(v, 'ok'); });
+      function decoded() {  // metadata with a picture size: the codec is understood
+        v.setAttribute('data-size', v.videoWidth + 'x' + v.videoHeight);
+        mark(v, v.videoWidth > 0 ? 'ok' : 'failed');
+      }
+      if (v.readyState >= 1) { decoded(); return; }
+      if (v.error) { v.setAttribute('data-error', v.error.code); mark(v, 'failed'); return; }
+      v.addEventListener('loadedmetadata', decoded);
       v.addEventListener('error', function () {
         v.setAttribute('data-error', v.error ? v.error.code : 0); mark(v, 'failed');
       });

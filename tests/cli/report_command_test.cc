@@ -1,0 +1,146 @@
+// `sliderlab report` in process over a small folder of short scenarios: the page links only
+// files that were written, lists each experiment in order, is the same bytes twice, and a
+// report that fails leaves its output folder as it was.
+#include "cli/report_command.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "cli/cli_support.h"
+#include "cli/command_line.h"
+#include "report/html_page.h"
+#include "report/plot.h"
+
+namespace sliderlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::slurp;
+
+class ReportCommand : public testing::CommandTest {
+ protected:
+  // the thesis scenarios, shortened to 3 s, with the rig found from the copy
+  fs::path scenarios(const std::string& sweeps) {
+    const fs::path folder = dir_ / "scenarios";
+    fs::create_directories(folder);
+    for (const char* stem : {"4_2_pp", "4_1_step"}) {
+      std::string text =
+          slurp(fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis" / (std::string(stem) + ".ini"));
+      text = std::regex_replace(text, std::regex("rig = \\.\\./\\.\\./models"),
+                                "rig = " + SLIDERLAB_SOURCE_DIR + "/models");
+      text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 3");
+      std::ofstream(folder / (std::string(stem) + ".ini")) << text;
+    }
+    std::ofstream(folder / "report_sweeps.cfg") << sweeps;
+    return folder;
+  }
+  static constexpr const char* kSweeps =
+      "[4_1_step.ini k]\ntitle = effect of k\ngrid = observer.k=1,10\nset = observer.mu=1\n"
+      "overlay = true\n";
+};
+
+TEST_F(ReportCommand, EveryLinkIsAWrittenFileOrASection) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(report_main({scenarios(kSweeps).string(), "--out", out.string(), "-q"}), 0);
+  const std::string html = slurp(out / "index.html");
+  const std::vector<std::string> links = report::page_links(html);
+  ASSERT_FALSE(links.empty());
+  size_t files = 0;
+  for (const std::string& link : links) {
+    if (link.front() == '#') {
+      EXPECT_NE(html.find("id=\"" + link.substr(1) + "\""), std::string::npos) << link;
+      continue;
+    }
+    EXPECT_TRUE(report::is_relative_link(link)) << link;
+    EXPECT_TRUE(fs::is_regular_file(out / link)) << link;
+    ++files;
+  }
+  EXPECT_GE(files, 6u);
+  // natural order: 4.1 before 4.2; the P-P baseline alone has its analysis
+  EXPECT_LT(html.find("<section id=\"4_1_step\">"), html.find("<section id=\"4_2_pp\">"));
+  EXPECT_TRUE(fs::exists(out / "4_2_pp/analysis/margins.csv"));
+  EXPECT_FALSE(fs::exists(out / "4_1_step/analysis"));
+  EXPECT_NE(html.find("critical gain"), std::string::npos);  // analyze's words, on the page
+  EXPECT_TRUE(fs::exists(out / "4_1_step/sweep_k/sweep.csv"));
+  EXPECT_FALSE(fs::exists(out / "4_2_pp/sweep_k"));
+  if (report::plotting_available()) {
+    EXPECT_NE(html.find("src=\"4_1_step/sweep_k/overlay.png\""), std::string::npos);
+    EXPECT_NE(html.find("src=\"4_2_pp/analysis/bode.png\""), std::string::npos);
+  }
+  // the metrics table: one row per case compare ran, from its comparison.csv
+  for (const char* c : {"no_friction", "uncompensated", "compensated"})
+    EXPECT_NE(html.find("<tr><td>" + std::string(c) + "</td>"), std::string::npos) << c;
+  EXPECT_NE(html.find("no claims encoded"), std::string::npos);
+  EXPECT_EQ(html.find("<video"), std::string::npos);  // no --render
+}
+
+TEST_F(ReportCommand, SameInputSameBytes) {
+  const fs::path folder = scenarios(kSweeps);
+  ASSERT_EQ(report_main({folder.string(), "--out", (dir_ / "a").string(), "-q"}), 0);
+  ASSERT_EQ(report_main({folder.string(), "--out", (dir_ / "a").string(), "-q"}), 0);  // again
+  ASSERT_EQ(report_main({folder.string(), "--out", (dir_ / "b").string(), "-q"}), 0);
+  for (const char* file : {"index.html", "4_1_step/compare/comparison.csv",
+                           "4_1_step/sweep_k/sweep.csv", "4_2_pp/analysis/margins.csv"})
+    EXPECT_EQ(slurp(dir_ / "a" / file), slurp(dir_ / "b" / file)) << file;
+}
+
+TEST_F(ReportCommand, AFailedReportLeavesTheFolderAsItWas) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / ".sliderlab") << "written by sliderlab\n";
+  std::ofstream(out / "earlier.txt") << "earlier";
+  // the sweep of the second experiment refuses its key, after the first one ran
+  const fs::path folder =
+      scenarios("[4_2_pp.ini bad]\ntitle = t\ngrid = observer.k=1,2\nset = plant.mass=-1\n");
+  EXPECT_THROW(report_main({folder.string(), "--out", out.string(), "-q"}), std::exception);
+  std::vector<std::string> left;
+  for (const fs::directory_entry& entry : fs::directory_iterator(out))
+    left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{".sliderlab", "earlier.txt"}));
+  EXPECT_EQ(slurp(out / "earlier.txt"), "earlier");
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".out.earlier"), std::string::npos);
+}
+
+TEST_F(ReportCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
+  const fs::path out = dir_ / "out";
+  const auto refused = [&](std::vector<std::string> args, const std::string& fragment) {
+    try {
+      report_main(args);
+      ADD_FAILURE() << "accepted: " << fragment;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out)) << fragment;
+  };
+  refused({(dir_ / "nope").string(), "--out", out.string()}, "is not a folder");
+  fs::create_directories(dir_ / "empty");
+  std::ofstream(dir_ / "empty/notes.txt") << "no scenario here";
+  refused({(dir_ / "empty").string(), "--out", out.string()}, "holds no scenario file");
+  refused({"--out", out.string()}, "missing DIR");
+  const fs::path folder = scenarios("[4_9_nothing.ini k]\ntitle = t\ngrid = observer.k=1,2\n");
+  refused({folder.string(), "--out", out.string()}, "no such scenario");
+  refused({folder.string(), folder.string(), "--out", out.string()}, "unexpected argument");
+  std::ofstream(dir_ / "a_file") << "x";
+  std::ofstream(folder / "report_sweeps.cfg") << "";
+  refused({folder.string(), "--out", (dir_ / "a_file").string()}, "--out");
+}
+
+TEST(NaturalOrder, SectionNumbersAsNumbers) {
+  std::vector<std::string> names = {
+      "4_10_fixed.ini",     "4_2_pp.ini",         "4_1_step.ini",        "4_11_velocity.ini",
+      "4_6_logcosh_k5.ini", "4_6_logcosh_k1.ini", "4_9_time_varying.ini"};
+  std::sort(names.begin(), names.end(), natural_less);
+  EXPECT_EQ(names, (std::vector<std::string>{"4_1_step.ini", "4_2_pp.ini", "4_6_logcosh_k1.ini",
+                                             "4_6_logcosh_k5.ini", "4_9_time_varying.ini",
+                                             "4_10_fixed.ini", "4_11_velocity.ini"}));
+  EXPECT_FALSE(natural_less("a", "a"));
+  EXPECT_TRUE(natural_less("a", "ab"));
+  EXPECT_TRUE(natural_less("a2", "a010"));
+}
+
+}  // namespace
+}  // namespace sliderlab::cli
