@@ -1,5 +1,7 @@
 #include "cli/report_sections.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -223,7 +225,11 @@ report::Section report_experiment(const ReportExperiment& e, const fs::path& out
   section.comment = head.comment;
   section.figures = head.figures;
   const std::string compare = e.stem + "/compare";
-  compare_main({e.file.string(), "--out", (out / compare).string(), "-q"});
+  // the traces kept at about 100 rows a second: enough for a 30 fps video, a tenth of the
+  // disk at dt = 1 ms; metrics and figures still use every tick
+  const long every = std::max(1L, std::lround(0.01 / e.scenario.dt));
+  compare_main({e.file.string(), "--out", (out / compare).string(), "-q", "--trace-every",
+                std::to_string(every)});
   section.metrics = metrics_table(read_text(out / compare / "comparison.csv"));
   add_if_written(section.panels, out, compare + "/comparison.png",
                  "position against its reference, velocity, force, and actual (solid) against "

@@ -105,6 +105,28 @@ TEST_F(ReportCommand, AFailedReportLeavesTheFolderAsItWas) {
     EXPECT_EQ(entry.path().filename().string().find(".out.earlier"), std::string::npos);
 }
 
+TEST_F(ReportCommand, AnInterruptedReportLeavesTheFolderAsItWas) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / ".sliderlab") << "written by sliderlab\n";
+  std::ofstream(out / "earlier.txt") << "earlier";
+  // SIGINT 2 s in, while the thesis scenarios run (the whole report takes far longer)
+  const fs::path err = dir_ / "report.err";
+  const testing::CommandResult r =
+      sliderlab("report scenarios/thesis --out '" + out.string() + "' -q 2>'" + err.string() +
+                "' & pid=$!; sleep 2; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 130) << slurp(err);
+  EXPECT_NE(slurp(err).find("sliderlab report: interrupted (SIGINT)"), std::string::npos)
+      << slurp(err);
+  std::vector<std::string> left;
+  for (const fs::directory_entry& entry : fs::directory_iterator(out))
+    left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{".sliderlab", "earlier.txt"}));
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".out.earlier"), std::string::npos);
+}
+
 TEST_F(ReportCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
   const fs::path out = dir_ / "out";
   const auto refused = [&](std::vector<std::string> args, const std::string& fragment) {
