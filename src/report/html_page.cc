@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <iterator>
 #include <stdexcept>
+#include <utility>
 
 namespace sliderlab::report {
 
@@ -26,33 +28,27 @@ ClaimsSummary& operator+=(ClaimsSummary& total, const ClaimsSummary& more) {
   return total;
 }
 
+namespace {
+
+// the characters markup gives a meaning, as entities (both quotes: any attribute is safe)
+constexpr std::pair<char, std::string_view> kEntities[] = {
+    {'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&#39;"}};
+
+}  // namespace
+
 std::string html_escape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        // a control character has no place in the text (nor does it render)
-        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') || c == 0x7f)
-          out += "\xEF\xBF\xBD";
-        else
-          out += c;
-    }
+    const unsigned char byte = static_cast<unsigned char>(c);
+    const auto entity = std::find_if(std::begin(kEntities), std::end(kEntities),
+                                     [c](const auto& e) { return e.first == c; });
+    if (entity != std::end(kEntities))
+      out += entity->second;
+    else if ((byte < 0x20 && c != '\t' && c != '\n') || byte == 0x7f)
+      out += "\xEF\xBF\xBD";  // a control character has no place in the text
+    else
+      out += c;
   }
   return out;
 }
@@ -172,8 +168,11 @@ std::string files_html(const std::vector<Link>& links) {
   return html + "</p>\n";
 }
 
-std::string count_text(const ClaimsSummary& s, size_t part) {
-  return s.claims == 0 ? "no claims encoded" : std::to_string(part) + " / ";
+// "as expected / claims" and "held / expected to hold", or no claims
+std::string count_cells(const ClaimsSummary& s) {
+  if (s.claims == 0) return "<td>no claims encoded</td><td>no claims encoded</td>";
+  return element("td", std::to_string(s.as_expected) + " / " + std::to_string(s.claims)) +
+         element("td", std::to_string(s.held) + " / " + std::to_string(s.expected_to_hold));
 }
 
 std::string summary_html(const Page& page) {
@@ -186,23 +185,12 @@ std::string summary_html(const Page& page) {
     const ClaimsSummary s = summarise(section.claims);
     total += s;
     const bool all = s.as_expected == s.claims;
-    html +=
-        "<tr class=\"" + std::string(all ? "as-expected" : "unexpected") + "\"><td><a href=\"#" +
-        section.id + "\">" + html_escape(section.title) + "</a></td>" +
-        element("td", section.figures) +
-        element("td", count_text(s, s.as_expected) + (s.claims ? std::to_string(s.claims) : "")) +
-        element("td",
-                count_text(s, s.held) + (s.claims ? std::to_string(s.expected_to_hold) : "")) +
-        "</tr>\n";
+    html += "<tr class=\"" + std::string(all ? "as-expected" : "unexpected") +
+            "\"><td><a href=\"#" + section.id + "\">" + html_escape(section.title) + "</a></td>" +
+            element("td", section.figures) + count_cells(s) + "</tr>\n";
   }
-  html += "</tbody><tfoot><tr><td>all " + std::to_string(page.sections.size()) +
-          " experiments</td><td></td>" +
-          element("td", count_text(total, total.as_expected) +
-                            (total.claims ? std::to_string(total.claims) : "")) +
-          element("td", count_text(total, total.held) +
-                            (total.claims ? std::to_string(total.expected_to_hold) : "")) +
-          "</tr></tfoot></table>\n";
-  return html;
+  return html + "</tbody><tfoot><tr><td>all " + std::to_string(page.sections.size()) +
+         " experiments</td><td></td>" + count_cells(total) + "</tr></tfoot></table>\n";
 }
 
 std::string video_html(const Section& section) {
@@ -310,18 +298,17 @@ std::string page_html(const Page& page) {
 namespace {
 
 std::string unescaped(std::string_view text) {
-  static const std::pair<const char*, char> kEntities[] = {
-      {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&#39;", '\''}};
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
-    bool replaced = false;
-    for (const auto& [entity, c] : kEntities)
-      if (!replaced && text.substr(i).starts_with(entity)) {
-        out += c;
-        i += std::string_view(entity).size() - 1;
-        replaced = true;
-      }
-    if (!replaced) out += text[i];
+    const auto entity =
+        std::find_if(std::begin(kEntities), std::end(kEntities),
+                     [&](const auto& e) { return text.substr(i).starts_with(e.second); });
+    if (entity == std::end(kEntities)) {
+      out += text[i];
+    } else {
+      out += entity->first;
+      i += entity->second.size() - 1;
+    }
   }
   return out;
 }
