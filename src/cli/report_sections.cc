@@ -96,12 +96,6 @@ void add_if_written(std::vector<report::Link>& links, const fs::path& out,
   if (fs::exists(out / relative)) links.push_back({relative, caption});
 }
 
-std::vector<std::string> case_names(const report::Table& metrics) {
-  std::vector<std::string> names;
-  for (const std::vector<std::string>& row : metrics.rows) names.push_back(row.front());
-  return names;
-}
-
 // the points' time responses of a one-axis sweep, one case per value
 void plot_overlay(const ReportExperiment& e, const ReportSweep& sweep, const fs::path& dir) {
   const std::vector<std::vector<std::string>> rows = csv_rows(read_text(dir / "sweep.csv"));
@@ -170,9 +164,9 @@ void render_video(const ReportExperiment& e, const fs::path& out, const ReportRu
   render_options.width = options.video_width;
   render_options.height = options.video_height;
   render_options.png = false;
-  std::vector<RenderLaneFolder> lanes;
-  for (const std::string& name : case_names(section.metrics))
-    lanes.push_back({name, out / e.stem / "compare" / name});
+  std::vector<RenderLaneFolder> lanes;  // one per case compare ran, in its table's order
+  for (const std::vector<std::string>& row : section.metrics.rows)
+    lanes.push_back({row.front(), out / e.stem / "compare" / row.front()});
   render_lane_folders(lanes, render_options, true);
   if (fs::exists(out / folder / "video.mp4"))
     section.video = report::Link{folder + "/video.mp4",
