@@ -184,10 +184,13 @@ std::string summary_html(const Page& page) {
   for (const Section& section : page.sections) {
     const ClaimsSummary s = summarise(section.claims);
     total += s;
-    const bool all = s.as_expected == s.claims;
-    html += "<tr class=\"" + std::string(all ? "as-expected" : "unexpected") +
-            "\"><td><a href=\"#" + section.id + "\">" + html_escape(section.title) + "</a></td>" +
-            element("td", section.figures) + count_cells(s) + "</tr>\n";
+    // green only where claims were checked and every verdict was the expected one
+    const char* verdict_class = s.claims == 0               ? "unchecked"
+                                : s.as_expected == s.claims ? "as-expected"
+                                                            : "unexpected";
+    html += "<tr class=\"" + std::string(verdict_class) + "\"><td><a href=\"#" + section.id +
+            "\">" + html_escape(section.title) + "</a></td>" + element("td", section.figures) +
+            count_cells(s) + "</tr>\n";
   }
   return html + "</tbody><tfoot><tr><td>all " + std::to_string(page.sections.size()) +
          " experiments</td><td></td>" + count_cells(total) + "</tr></tfoot></table>\n";
@@ -272,6 +275,7 @@ th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; }
 th { background: #eee; } td.expr { font-family: monospace; }
 tr.as-expected td:first-child, p.as-expected { border-left: 6px solid #2a2; }
 tr.unexpected td:first-child, p.unexpected { border-left: 6px solid #c22; }
+tr.unchecked td:first-child { border-left: 6px solid #bbb; }
 p.as-expected, p.unexpected { padding-left: 0.5em; }
 figure { margin: 0.5em 0; } figcaption { font-size: 0.9em; color: #555; }
 img { max-width: 100%; height: auto; border: 1px solid #ddd; }

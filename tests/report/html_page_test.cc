@@ -149,7 +149,10 @@ TEST(HtmlPage, SummaryRowsShowTheCounts) {
   EXPECT_NE(summary.find("<td>2 / 3</td><td>1 / 2</td>"), std::string::npos) << summary;
   EXPECT_NE(summary.find("no claims encoded"), std::string::npos);
   EXPECT_NE(summary.find("<tr class=\"unexpected\"><td><a href=\"#one\">"), std::string::npos);
-  EXPECT_NE(summary.find("<tr class=\"as-expected\"><td><a href=\"#two\">"), std::string::npos);
+  EXPECT_NE(summary.find("<tr class=\"unchecked\"><td><a href=\"#two\">"), std::string::npos);
+  page.sections[0].claims.erase(page.sections[0].claims.begin() + 1);  // b: not as expected
+  EXPECT_NE(page_html(page).find("<tr class=\"as-expected\"><td><a href=\"#one\">"),
+            std::string::npos);
   // the total: the claims of every section
   EXPECT_NE(summary.find("all 2 experiments</td><td></td><td>2 / 3</td><td>1 / 2</td>"),
             std::string::npos);
