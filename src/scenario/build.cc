@@ -9,6 +9,7 @@
 #include "control/smith_position.h"
 #include "control/smith_velocity.h"
 #include "friction/registry.h"
+#include "scenario/keys.h"
 #include "scenario/loop_models.h"
 #include "util/decimal.h"
 #include "util/field_error.h"
@@ -108,18 +109,21 @@ std::vector<DesignedLoop> design_loops(const Scenario& scenario) {
   return design_loops(scenario, Sources());
 }
 
-std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
-                                                             friction::ZeroSpeedMode mode) {
-  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
+namespace {
+
+std::unique_ptr<friction::FrictionModel> make_section_model(const Scenario& s,
+                                                            const FrictionSection& section,
+                                                            friction::ZeroSpeedMode mode) {
+  const friction::ModelInfo& model = *friction::find_model(s.*section.model);
   // coefficient form: force-like parameters are per newton of normal load N = M g
   const double normal_load =
-      s.friction_given_as == FrictionGivenAs::coefficient ? s.mass * s.gravity : 1.0;
+      s.friction_given_as == FrictionGivenAs::coefficient ? section.mass(s) * s.gravity : 1.0;
+  const auto& parameters = s.*section.parameters;
   friction::ParameterValues values;
   for (const friction::ParameterSpec& spec : model.parameters) {
-    const auto given = s.friction_parameters.find(spec.key);
-    const std::string text = given != s.friction_parameters.end()
-                                 ? given->second
-                                 : util::shortest_decimal(spec.default_value);
+    const auto given = parameters.find(spec.key);
+    const std::string text =
+        given != parameters.end() ? given->second : util::shortest_decimal(spec.default_value);
     const bool force_like = spec.unit.find('N') != std::string::npos;
     if (normal_load == 1.0 || !force_like) {
       values.set(spec.key, friction::Coefficient::parse(text));
@@ -134,6 +138,13 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
   return friction::make_model(model, values, mode);
 }
 
+}  // namespace
+
+std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& s,
+                                                             friction::ZeroSpeedMode mode) {
+  return make_section_model(s, friction_sections().front(), mode);
+}
+
 sim::SimulationSetup build_simulation(const Scenario& s) {
   sim::SimulationSetup setup;
   setup.rig = {.mass = s.mass,
@@ -143,6 +154,11 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   setup.delay_ticks = ticks_of(s.delay, s.dt);
   setup.duration = s.duration;
   setup.friction = make_friction_model(s, s.zero_speed);
+  setup.rig.spring = s.spring;
+  setup.rig.spring.anchor = s.anchor;
+  setup.rig.two_mass = s.two_mass;
+  if (s.two_mass_rig())
+    setup.load_friction = make_section_model(s, friction_sections().back(), s.load_zero_speed);
   setup.controller = make_controller(s);
   setup.observer = make_observer(s);
   setup.compensate = s.observer_enabled;

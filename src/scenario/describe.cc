@@ -47,10 +47,28 @@ std::string observer(const Scenario& s) {
   return "observer on (" + what + ")";
 }
 
+// the spring and the load body, when there are any
+std::string compliance(const Scenario& s) {
+  std::string what;
+  if (s.two_mass_rig()) {
+    const sim::TwoMassSpec& t = s.two_mass;
+    const friction::ModelInfo& model = *friction::find_model(s.load_friction_model);
+    what += ", two-mass rig (load " + util::shortest_decimal(t.load_mass) + " kg at " +
+            util::shortest_decimal(t.stiffness) + " N/m, encoder on the " +
+            std::string(util::enum_name(t.encoder)) + ", load friction " +
+            (model.parameters.empty() ? std::string("none") : s.load_friction_model) + ")";
+  }
+  if (s.spring.active())
+    what += ", spring " + util::shortest_decimal(s.spring.stiffness) + " N/m, " +
+            util::shortest_decimal(s.spring.damping) + " N s/m to a " +
+            std::string(util::enum_name(s.anchor.shape)) + " anchor";
+  return what;
+}
+
 }  // namespace
 
 std::string describe_run(const Scenario& s) {
-  return controller(s) + ", " + friction(s) + ", " + observer(s);
+  return controller(s) + ", " + friction(s) + compliance(s) + ", " + observer(s);
 }
 
 }  // namespace sliderlab::scenario

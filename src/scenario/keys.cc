@@ -159,6 +159,33 @@ void add_loop(std::vector<Binding>& b, const std::string& section, LoopSpec Scen
               "baseline force = M C(e) (gains on 1/s) rather than C(e) (gains on 1/(M s))"));
 }
 
+// the spring to an anchor and the two-mass rig (sim/spring.h, sim/two_mass_rig.h)
+void add_compliance(std::vector<Binding>& b) {
+  using P = sim::SpringSpec;
+  b.push_back(field("spring.stiffness", &Scenario::spring, &P::stiffness, "N/m",
+                    "spring from the slider (a two-mass rig's load) to the anchor; 0: none"));
+  b.push_back(field("spring.damping", &Scenario::spring, &P::damping, "N s/m",
+                    "damper beside the spring, on the speed relative to the anchor's"));
+  b.push_back(field("spring.rest_length", &Scenario::spring, &P::rest_length, "m",
+                    "position minus anchor position at which the spring is relaxed"));
+  add_signal(b, "anchor", &Scenario::anchor, "m", "anchor position x_a of the spring");
+  using T = sim::TwoMassSpec;
+  b.push_back(field("load.mass", &Scenario::two_mass, &T::load_mass, "kg",
+                    "load body coupled to the slider, which becomes the motor; 0: none"));
+  b.push_back(field("load.stiffness", &Scenario::two_mass, &T::stiffness, "N/m",
+                    "stiffness k of the motor-load coupling"));
+  b.push_back(field("load.damping", &Scenario::two_mass, &T::damping, "N s/m",
+                    "damping c of the motor-load coupling"));
+  b.push_back(field("load.encoder", &Scenario::two_mass, &T::encoder, "",
+                    "body the encoder (p, v, the controller's input) is on: motor | load"));
+  b.push_back(registry_name(
+      "load_friction.model", &Scenario::load_friction_model, "friction model of the load",
+      [](const std::string& name) { return friction::find_model(name) != nullptr; },
+      friction::model_names(), "model"));
+  b.push_back(field("load_friction.zero_speed", &Scenario::load_zero_speed, "",
+                    "the load's static model at v = 0: naive | stick"));
+}
+
 std::vector<Binding> make_bindings() {
   std::vector<Binding> b;
   b.push_back(field("scenario.name", &Scenario::name, "", "short name, used for output folders"));
@@ -237,16 +264,23 @@ std::vector<Binding> make_bindings() {
                     "|p| beyond this stops the run as diverged"));
   b.push_back(field("limits.max_velocity", &Scenario::max_velocity, "m/s",
                     "|v| beyond this stops the run as diverged"));
+  add_compliance(b);
   return b;
 }
 
 // the models using a friction key, for its meaning
 std::string models_using(const std::string& key) {
   std::string used_by;
+  const std::string name = key.substr(key.find('.') + 1);
   for (const auto& model : friction::all_models())
     for (const auto& p : model.parameters)
-      if ("friction." + p.key == key) used_by += (used_by.empty() ? "" : ", ") + model.name;
+      if (p.key == name) used_by += (used_by.empty() ? "" : ", ") + model.name;
   return used_by;
+}
+
+// the key after which a section's parameters are listed and recorded
+std::string parameters_follow(const FrictionSection& section) {
+  return section.name == "friction" ? "friction.given_as" : section.name + ".zero_speed";
 }
 
 }  // namespace
@@ -256,11 +290,32 @@ const std::vector<Binding>& bindings() {
   return all;
 }
 
+double FrictionSection::mass(const Scenario& s) const {
+  return name == "friction" ? s.mass : s.two_mass.load_mass;
+}
+
+const std::vector<FrictionSection>& friction_sections() {
+  static const std::vector<FrictionSection> sections = {
+      {"friction", &Scenario::friction_model, &Scenario::friction_parameters,
+       &Scenario::zero_speed},
+      {"load_friction", &Scenario::load_friction_model, &Scenario::load_friction_parameters,
+       &Scenario::load_zero_speed}};
+  return sections;
+}
+
+const FrictionSection* friction_section_of(const std::string& key) {
+  const std::string head = key.substr(0, key.find('.'));
+  for (const FrictionSection& section : friction_sections())
+    if (section.name == head) return &section;
+  return nullptr;
+}
+
 const std::map<std::string, friction::ParameterSpec>& friction_keys() {
   static const std::map<std::string, friction::ParameterSpec> keys = [] {
     std::map<std::string, friction::ParameterSpec> k;
-    for (const auto& model : friction::all_models())
-      for (const auto& spec : model.parameters) k.emplace("friction." + spec.key, spec);
+    for (const FrictionSection& section : friction_sections())
+      for (const auto& model : friction::all_models())
+        for (const auto& spec : model.parameters) k.emplace(section.name + "." + spec.key, spec);
     return k;
   }();
   return keys;
@@ -270,16 +325,18 @@ const std::map<std::string, std::string>& friction_aliases() {
   static const std::map<std::string, std::string> aliases = [] {
     std::map<std::string, std::string> a;
     for (const auto& [key, spec] : friction_keys())
-      for (const std::string& alias : spec.aliases) a.emplace("friction." + alias, key);
+      for (const std::string& alias : spec.aliases)
+        a.emplace(key.substr(0, key.find('.') + 1) + alias, key);
     return a;
   }();
   return aliases;
 }
 
 // ", also friction.sigma2" for a key the literature names otherwise
-std::string also_named(const friction::ParameterSpec& spec) {
+std::string also_named(const std::string& key, const friction::ParameterSpec& spec) {
   std::string names;
-  for (const std::string& alias : spec.aliases) names += ", also friction." + alias;
+  for (const std::string& alias : spec.aliases)
+    names += ", also " + key.substr(0, key.find('.') + 1) + alias;
   return names;
 }
 
@@ -288,11 +345,14 @@ std::vector<KeyInfo> all_keys() {
   const Scenario defaults;
   for (const Binding& b : bindings()) {
     keys.push_back({b.key, b.show(defaults), b.unit, b.meaning});
-    if (b.key != "friction.given_as") continue;
-    for (const auto& [key, spec] : friction_keys())
-      keys.push_back({key, util::shortest_decimal(spec.default_value), spec.unit,
-                      spec.meaning + " (" + models_using(key) + also_named(spec) +
-                          "); a number or an expression in t"});
+    for (const FrictionSection& section : friction_sections()) {
+      if (b.key != parameters_follow(section)) continue;
+      for (const auto& [key, spec] : friction_keys())
+        if (friction_section_of(key) == &section)
+          keys.push_back({key, util::shortest_decimal(spec.default_value), spec.unit,
+                          spec.meaning + " (" + models_using(key) + also_named(key, spec) +
+                              "); a number or an expression in t"});
+    }
   }
   return keys;
 }
@@ -313,12 +373,14 @@ std::string resolved_ini(const Scenario& s) {
   };
   for (const Binding& b : bindings()) {
     emit(b.key, b.show(s));
-    if (b.key != "friction.given_as") continue;
-    for (const auto& spec : friction::find_model(s.friction_model)->parameters) {
-      const auto it = s.friction_parameters.find(spec.key);
-      emit("friction." + spec.key, it != s.friction_parameters.end()
-                                       ? it->second
-                                       : util::shortest_decimal(spec.default_value));
+    for (const FrictionSection& part : friction_sections()) {
+      if (b.key != parameters_follow(part)) continue;
+      const auto& given = s.*part.parameters;
+      for (const auto& spec : friction::find_model(s.*part.model)->parameters) {
+        const auto it = given.find(spec.key);
+        emit(part.name + "." + spec.key,
+             it != given.end() ? it->second : util::shortest_decimal(spec.default_value));
+      }
     }
   }
   return out.str();

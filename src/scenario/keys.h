@@ -37,7 +37,21 @@ struct Binding {
 };
 const std::vector<Binding>& bindings();
 
-// friction.<parameter> keys: the union over models (a key means the same in every model)
+// A section naming a friction model and its parameters: [friction] on the slider (a
+// two-mass rig's motor), [load_friction] on a two-mass rig's load.
+struct FrictionSection {
+  std::string name;  // "friction", "load_friction"
+  std::string Scenario::*model;
+  std::map<std::string, std::string> Scenario::*parameters;
+  friction::ZeroSpeedMode Scenario::*zero_speed;
+  double mass(const Scenario& s) const;  // of the body it acts on, kg
+};
+const std::vector<FrictionSection>& friction_sections();
+// the friction section a key is in, or nullptr
+const FrictionSection* friction_section_of(const std::string& key);
+
+// <section>.<parameter> keys of both friction sections: the union over models (a key
+// means the same in every model)
 const std::map<std::string, friction::ParameterSpec>& friction_keys();
 
 // another name of a friction key ("friction.sigma2") -> the key ("friction.F_v")

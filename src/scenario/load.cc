@@ -192,6 +192,14 @@ std::vector<std::string> overrides_as_args(const LoadOptions& options) {
   return args;
 }
 
+// the mechanics a rig file may describe: the body, its friction and compliance
+bool rig_section(const std::string& key) {
+  const std::string head = key.substr(0, key.find('.'));
+  for (const char* section : {"plant", "friction", "spring", "anchor", "load", "load_friction"})
+    if (head == section) return true;
+  return false;
+}
+
 // the rig file a scenario names: its keys join the sources below the scenario's
 void load_rig(Scenario& s, po::variables_map& vm, const std::string& scenario_source,
               const std::filesystem::path& scenario_path, Sources& sources) {
@@ -213,9 +221,10 @@ void load_rig(Scenario& s, po::variables_map& vm, const std::string& scenario_so
   const auto parsed = parse_file(s.rig_file, "rig", rig_sources);
   for (const auto& option : parsed.options) {
     const std::string& key = option.string_key;
-    if (key.rfind("plant.", 0) != 0 && key.rfind("friction.", 0) != 0)
+    if (!rig_section(key))
       throw ScenarioError(s.rig_file.string(), key,
-                          "a rig file sets only [plant] and [friction] keys");
+                          "a rig file sets only [plant], [friction], [spring], [anchor], [load] "
+                          "and [load_friction] keys");
     sources.note(key, s.rig_file.string());
   }
   po::store(parsed, vm);
@@ -223,19 +232,21 @@ void load_rig(Scenario& s, po::variables_map& vm, const std::string& scenario_so
 
 // A rig's parameters for its own model stay unused when a stronger source switches the
 // model; given alongside the switch, or above it, they are a mistake.
-void drop_switched_away_parameters(Scenario& s, const Sources& sources) {
-  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
-  for (auto it = s.friction_parameters.begin(); it != s.friction_parameters.end();) {
-    const std::string key = "friction." + it->first;
+void drop_switched_away_parameters(Scenario& s, const FrictionSection& section,
+                                   const Sources& sources) {
+  const friction::ModelInfo& model = *friction::find_model(s.*section.model);
+  auto& parameters = s.*section.parameters;
+  for (auto it = parameters.begin(); it != parameters.end();) {
+    const std::string key = section.name + "." + it->first;
     const bool used = std::any_of(model.parameters.begin(), model.parameters.end(),
                                   [&](const auto& p) { return p.key == it->first; });
     if (used) {
       ++it;
       continue;
     }
-    sources.require(sources.rank(key) > sources.rank("friction.model"), key,
+    sources.require(sources.rank(key) > sources.rank(section.name + ".model"), key,
                     "not a parameter of model '" + model.name + "'");
-    it = s.friction_parameters.erase(it);
+    it = parameters.erase(it);
   }
 }
 
@@ -289,13 +300,14 @@ Scenario load_sources(std::istream* scenario_stream, const std::string& scenario
   for (const auto& [key, value] : vm) {
     const std::string& text_value = value.as<std::string>();
     if (friction.count(key)) {
-      s.friction_parameters[key.substr(std::string("friction.").size())] = text_value;
+      (s.*friction_section_of(key)->parameters)[key.substr(key.find('.') + 1)] = text_value;
       continue;
     }
     for (const Binding& b : bindings())
       if (b.key == key && b.assign) b.assign(s, text_value, sources);
   }
-  drop_switched_away_parameters(s, sources);
+  for (const FrictionSection& section : friction_sections())
+    drop_switched_away_parameters(s, section, sources);
   validate(s, sources);
   s.resolved_ini = resolved_ini(s);
   s.given = sources.all();

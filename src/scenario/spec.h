@@ -16,6 +16,8 @@
 #include "sim/open_loop.h"
 #include "sim/signal.h"
 #include "sim/simulation.h"
+#include "sim/spring.h"
+#include "sim/two_mass_rig.h"
 #include "util/enum_codec.h"
 
 namespace sliderlab::scenario {
@@ -134,6 +136,15 @@ struct Scenario {
   double max_position = 1e3;      // m
   double max_velocity = 1e3;      // m/s
 
+  // compliance, off by default: a spring-damper to a moving anchor (the load's, on a
+  // two-mass rig), and a load body coupled to the slider (then the motor)
+  sim::SpringSpec spring;  // its anchor signal is `anchor` below
+  sim::SignalSpec anchor;  // m
+  sim::TwoMassSpec two_mass;
+  std::string load_friction_model = "none";  // a name of the friction registry
+  friction::ZeroSpeedMode load_zero_speed = friction::ZeroSpeedMode::naive;
+  std::map<std::string, std::string> load_friction_parameters;  // key -> text, as given
+
   // every key with its final value, as INI text (for the run's record)
   std::string resolved_ini;
   // every key some source gave (defaults excluded) -> that source, for unused.h
@@ -142,6 +153,7 @@ struct Scenario {
   bool position_mode() const { return control_mode == ControlMode::position; }
   double controller_mass() const { return model_mass.value_or(mass); }
   double controller_delay() const { return model_delay.value_or(delay); }
+  bool two_mass_rig() const { return two_mass.active(); }
 };
 
 }  // namespace sliderlab::scenario

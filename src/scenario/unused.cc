@@ -5,6 +5,7 @@
 
 #include "control/observer_function.h"
 #include "friction/registry.h"
+#include "scenario/keys.h"
 
 namespace sliderlab::scenario {
 
@@ -77,19 +78,39 @@ std::string observer_key_unused(const Scenario& s, const std::string& name) {
                     ") has no " + name;
 }
 
-std::string friction_key_unused(const Scenario& s, const std::string& name) {
-  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
-  const std::string named = "friction.model = " + s.friction_model;
+std::string friction_key_unused(const Scenario& s, const FrictionSection& section,
+                                const std::string& name) {
+  const friction::ModelInfo& model = *friction::find_model(s.*section.model);
+  const std::string named = section.name + ".model = " + s.*section.model;
   if (name == "model") return "";
   if (name == "zero_speed") {
     if (model.parameters.empty()) return named + " has no friction force";
     return model.static_law ? "" : named + " is dynamic: it has no zero-speed mode";
   }
-  if (name == "given_as") return model.parameters.empty() ? named + " has no parameters" : "";
+  if (name == "given_as") {
+    // one key for both bodies: used while either model has parameters
+    const bool load =
+        s.two_mass_rig() && !friction::find_model(s.load_friction_model)->parameters.empty();
+    return model.parameters.empty() && !load ? named + " has no parameters" : "";
+  }
   const bool parameter =
       std::any_of(model.parameters.begin(), model.parameters.end(),
                   [&](const friction::ParameterSpec& p) { return p.key == name; });
   return parameter ? "" : named + " has no parameter " + name;
+}
+
+// the spring and its anchor, the load body and its friction
+std::string compliance_key_unused(const Scenario& s, const std::string& section,
+                                  const std::string& name) {
+  if (section == "spring" || section == "anchor") {
+    if (!s.spring.active()) return "spring.stiffness and spring.damping are 0: there is no spring";
+    return section == "anchor" ? signal_field_unused(s.anchor, section, name) : "";
+  }
+  if (section == "load" && name == "mass") return "";
+  if (!s.two_mass_rig()) return "load.mass = 0: there is no load body";
+  if (section == "load_friction")
+    return friction_key_unused(s, *friction_section_of(section + "." + name), name);
+  return "";
 }
 
 std::string loop_key_unused(const Scenario& s, LoopRole role, const std::string& name) {
@@ -127,7 +148,9 @@ std::string why_unused(const Scenario& s, const std::string& key) {
   }
   if (section == "disturbance") return signal_field_unused(s.disturbance, section, name);
   if (section == "observer") return observer_key_unused(s, name);
-  if (section == "friction") return friction_key_unused(s, name);
+  if (section == "friction") return friction_key_unused(s, friction_sections().front(), name);
+  if (among(section, {"spring", "anchor", "load", "load_friction"}))
+    return compliance_key_unused(s, section, name);
   if (key == "controller.model_delay" && open_loop) return open;
   if (key == "plant.gravity" && s.friction_given_as == FrictionGivenAs::force)
     return "friction.given_as = force (gravity sets the normal load of coefficients)";

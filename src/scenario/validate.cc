@@ -5,6 +5,7 @@
 
 #include "friction/registry.h"
 #include "scenario/build.h"
+#include "scenario/keys.h"
 #include "util/decimal.h"
 #include "util/field_error.h"
 #include "util/work_limits.h"
@@ -43,9 +44,10 @@ void validate_signal(const sim::SignalSpec& spec, const std::string& section,
   }
 }
 
-void validate_friction(const Scenario& s, const Sources& sources) {
-  const friction::ModelInfo& model = *friction::find_model(s.friction_model);
-  for (const auto& [key, value] : s.friction_parameters) {
+void validate_friction(const Scenario& s, const FrictionSection& section, const Sources& sources) {
+  const friction::ModelInfo& model = *friction::find_model(s.*section.model);
+  const std::string prefix = section.name + ".";
+  for (const auto& [key, value] : s.*section.parameters) {
     // named capture: clang 14 (the fuzz build) cannot capture a structured binding
     const auto spec = std::find_if(model.parameters.begin(), model.parameters.end(),
                                    [&wanted = key](const auto& p) { return p.key == wanted; });
@@ -53,16 +55,35 @@ void validate_friction(const Scenario& s, const Sources& sources) {
     try {
       c = friction::Coefficient::parse(value);
     } catch (const std::invalid_argument& e) {
-      sources.fail("friction." + key, e.what());
+      sources.fail(prefix + key, e.what());
     }
     try {
       // an expression is checked at every tick time of the run
       friction::check_parameter(*spec, c, s.duration, s.dt);
     } catch (const std::invalid_argument& e) {
-      throw ScenarioError(sources.of("friction." + key) + ": " + e.what());
+      // the registry names the parameter alone; the load's carries its section
+      const std::string what = e.what();
+      throw ScenarioError(sources.of(prefix + key) + ": " +
+                          (section.name == "friction" ? what : section.name + "." + what));
     }
   }
-  sources.require(s.gravity > 0, "plant.gravity", "must be > 0");
+}
+
+// the spring to an anchor and the two-mass rig (sim/spring.h, sim/two_mass_rig.h)
+void validate_compliance(const Scenario& s, const Sources& sources) {
+  validate_signal(s.anchor, "anchor", sources);
+  try {
+    sim::Spring spring(s.spring);
+  } catch (const util::FieldError& e) {
+    sources.fail("spring." + e.field(), e.what());
+  }
+  try {
+    sim::check_two_mass(s.two_mass, s.mass, s.dt);
+  } catch (const util::FieldError& e) {
+    sources.fail("load." + e.field(), e.what());
+  }
+  if (s.two_mass_rig() && s.observer_enabled && s.observer_type == ObserverType::fixed)
+    sources.fail("observer.type", "fixed compensation knows one body's law, not a two-mass rig's");
 }
 
 void validate_observer(const Scenario& s, const Sources& sources) {
@@ -100,7 +121,9 @@ void validate(const Scenario& s, const Sources& src) {
   if (s.model_delay) {
     require_delay_ticks(*s.model_delay, s.dt, src, "controller.model_delay");
   }
-  validate_friction(s, src);
+  for (const FrictionSection& section : friction_sections()) validate_friction(s, section, src);
+  src.require(s.gravity > 0, "plant.gravity", "must be > 0");
+  validate_compliance(s, src);
   validate_observer(s, src);
   if (s.controller_type == ControllerType::p_p || s.controller_type == ControllerType::pi_pi)
     for (const auto& [section, loop] : {std::pair{"velocity_loop", &s.velocity_loop},

@@ -14,7 +14,8 @@ Simulation::Simulation(SimulationSetup setup)
       compensation_line_(setup_.delay_ticks) {
   if (!setup_.controller) throw std::invalid_argument("simulation: a controller is required");
   friction_ = setup_.friction.get();
-  rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction));
+  rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction),
+                               std::move(setup_.load_friction));
   ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
   if (setup_.observer) setup_.observer->reset(rig_->velocity());

@@ -50,6 +50,7 @@ struct SimulationSetup {
   int delay_ticks = 0;  // actuator's transport delay, ticks
   double duration = 0;  // s
   std::unique_ptr<friction::FrictionModel> friction;
+  std::unique_ptr<friction::FrictionModel> load_friction;  // a two-mass rig's load (rig.two_mass)
   std::unique_ptr<control::ForceController> controller;
   std::unique_ptr<control::FrictionEstimator> observer;  // null: no estimate
   bool compensate = true;  // apply F_hat (an observer without compensation only watches)
