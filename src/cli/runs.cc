@@ -197,11 +197,20 @@ void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
   if (outputs.plot && report::plotting_available())
     plot.emplace(run.name, s.observer_enabled, tracked_signal(s),
                  report::PlotAxis::of_run(planned_ticks(s), s.dt));
-  report::TraceSinks rows({&trace, plot ? &*plot : nullptr, outputs.overlay});
+  std::optional<sim::BenchmarkWatch> watch;
+  if (s.benchmark.kind != sim::BenchmarkKind::none)
+    watch.emplace(s.benchmark, s.spring_with_anchor(), s.dt);
+  report::TraceSinks rows(
+      {&trace, plot ? &*plot : nullptr, outputs.overlay, watch ? &*watch : nullptr});
   run.metrics = sim::simulate_measured(builder(s), tracked_signal(s), s.delay, &rows);
   trace.commit();
   run.dir = dir;
-  util::write_file_atomically(dir / "metrics.json", report::metrics_json(run.metrics));
+  std::string metrics = report::metrics_json(run.metrics);
+  if (watch) {
+    run.benchmark = watch->quantities();
+    metrics = sim::with_benchmark(metrics, *run.benchmark);
+  }
+  util::write_file_atomically(dir / "metrics.json", metrics);
   util::write_file_atomically(dir / "scenario.ini", s.resolved_ini);
   if (plot) report::plot_recorded({&*plot}, plot_title(run), dir / "plot.png");
 }
@@ -226,6 +235,7 @@ void print_summary(const Run& run, const fs::path& dir) {
               m.tail_f_hat_pp, hertz_or_dash(m.tail_error_frequency_hz).c_str());
   std::printf("  effort: u RMS %.3g N, peak %.3g N, total variation %.3g N\n", m.u_rms, m.u_peak,
               m.u_total_variation);
+  if (run.benchmark) std::fputs(sim::benchmark_summary(*run.benchmark).c_str(), stdout);
   if (m.stalled) std::printf("  STALLED: %s\n", m.stall.c_str());
   if (m.diverged) std::printf("  DIVERGED: %s\n", m.divergence.c_str());
   std::printf("  -> %s\n", dir.string().c_str());

@@ -77,6 +77,8 @@ struct Run {
   scenario::Scenario scenario;
   std::filesystem::path dir;  // where write_run put its files ("" before, or unwritten)
   report::Metrics metrics;    // with its divergence
+  // the literature's quantities, measured by write_run when benchmark.kind is set
+  std::optional<sim::BenchmarkQuantities> benchmark = {};
 };
 
 // Builds every run's loop and checks the render options against the first run's length,

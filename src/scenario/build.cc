@@ -154,8 +154,7 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   setup.delay_ticks = ticks_of(s.delay, s.dt);
   setup.duration = s.duration;
   setup.friction = make_friction_model(s, s.zero_speed);
-  setup.rig.spring = s.spring;
-  setup.rig.spring.anchor = s.anchor;
+  setup.rig.spring = s.spring_with_anchor();
   setup.rig.two_mass = s.two_mass;
   if (s.two_mass_rig())
     setup.load_friction = make_section_model(s, friction_sections().back(), s.load_zero_speed);

@@ -265,6 +265,12 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("limits.max_velocity", &Scenario::max_velocity, "m/s",
                     "|v| beyond this stops the run as diverged"));
   add_compliance(b);
+  using B = sim::BenchmarkSpec;
+  b.push_back(
+      field("benchmark.kind", &Scenario::benchmark, &B::kind, "",
+            "quantities `run` measures and prints: " + util::enum_choices<sim::BenchmarkKind>()));
+  b.push_back(field("benchmark.slip_speed", &Scenario::benchmark, &B::slip_speed, "m/s",
+                    "speed above which the body counts as slipping"));
   return b;
 }
 

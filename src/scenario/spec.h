@@ -13,6 +13,7 @@
 #include <string>
 
 #include "friction/friction_model.h"
+#include "sim/benchmark_quantities.h"
 #include "sim/open_loop.h"
 #include "sim/signal.h"
 #include "sim/simulation.h"
@@ -145,6 +146,8 @@ struct Scenario {
   friction::ZeroSpeedMode load_zero_speed = friction::ZeroSpeedMode::naive;
   std::map<std::string, std::string> load_friction_parameters;  // key -> text, as given
 
+  sim::BenchmarkSpec benchmark;  // the literature's quantities `run` measures (none)
+
   // every key with its final value, as INI text (for the run's record)
   std::string resolved_ini;
   // every key some source gave (defaults excluded) -> that source, for unused.h
@@ -154,6 +157,11 @@ struct Scenario {
   double controller_mass() const { return model_mass.value_or(mass); }
   double controller_delay() const { return model_delay.value_or(delay); }
   bool two_mass_rig() const { return two_mass.active(); }
+  sim::SpringSpec spring_with_anchor() const {
+    sim::SpringSpec with = spring;
+    with.anchor = anchor;
+    return with;
+  }
 };
 
 }  // namespace sliderlab::scenario

@@ -149,6 +149,9 @@ std::string why_unused(const Scenario& s, const std::string& key) {
   if (section == "disturbance") return signal_field_unused(s.disturbance, section, name);
   if (section == "observer") return observer_key_unused(s, name);
   if (section == "friction") return friction_key_unused(s, friction_sections().front(), name);
+  if (key == "benchmark.slip_speed" &&
+      !among(std::string(util::enum_name(s.benchmark.kind)), {"stick_slip", "breakaway"}))
+    return "benchmark.kind = " + std::string(util::enum_name(s.benchmark.kind)) + " finds no slips";
   if (among(section, {"spring", "anchor", "load", "load_friction"}))
     return compliance_key_unused(s, section, name);
   if (key == "controller.model_delay" && open_loop) return open;

@@ -82,6 +82,7 @@ void validate_compliance(const Scenario& s, const Sources& sources) {
   } catch (const util::FieldError& e) {
     sources.fail("load." + e.field(), e.what());
   }
+  sources.require(s.benchmark.slip_speed > 0, "benchmark.slip_speed", "must be > 0");
   if (s.two_mass_rig() && s.observer_enabled && s.observer_type == ObserverType::fixed)
     sources.fail("observer.type", "fixed compensation knows one body's law, not a two-mass rig's");
 }

@@ -62,7 +62,9 @@ bool Simulation::tick(report::TraceSink& sink) {
   row.F = rig_->last_friction();
   last_u_ = row.u;
   last_u_delayed_ = row.u_delayed;
-  sink.add(row, friction_ ? friction_->breakaway(t) : 0.0);
+  // a spring or a load adds force the stall verdict does not see: no verdict then
+  const bool compliant = setup_.rig.spring.active() || setup_.rig.two_mass.active();
+  sink.add(row, friction_ && !compliant ? friction_->breakaway(t) : 0.0);
   ++tick_;
 
   const double p = rig_->position();
