@@ -62,9 +62,10 @@ void validate_friction(const Scenario& s, const FrictionSection& section, const 
       friction::check_parameter(*spec, c, s.duration, s.dt);
     } catch (const std::invalid_argument& e) {
       // the registry names the parameter alone; the load's carries its section
-      const std::string what = e.what();
-      throw ScenarioError(sources.of(prefix + key) + ": " +
-                          (section.name == "friction" ? what : section.name + "." + what));
+      std::string what = e.what();
+      if (what.rfind("friction.", 0) == 0)
+        what = prefix + what.substr(std::string("friction.").size());
+      throw ScenarioError(sources.of(prefix + key) + ": " + what);
     }
   }
 }

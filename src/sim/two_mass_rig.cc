@@ -1,9 +1,9 @@
 #include "sim/two_mass_rig.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
-#include "util/decimal.h"
 #include "util/field_error.h"
 
 namespace sliderlab::sim {
@@ -17,10 +17,13 @@ void check_two_mass(const TwoMassSpec& spec, double motor_mass, double dt) {
   if (!(spec.damping >= 0) || !std::isfinite(spec.damping))
     throw util::FieldError("damping", "must be >= 0 and finite");
   const double w = resonance(spec, motor_mass);
-  if (!(w * dt < 2))
-    throw util::FieldError(
-        "stiffness", "resonance " + util::shortest_decimal(w) + " rad/s is too fast for dt = " +
-                         util::shortest_decimal(dt) + " s (needs w_r dt < 2; lower it or dt)");
+  if (w * dt < 2) return;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "resonance %.4g rad/s is too fast for dt = %g s (needs w_r dt < 2: lower the "
+                "stiffness or dt)",
+                w, dt);
+  throw util::FieldError("stiffness", text);
 }
 
 double coupling_force(const TwoMassSpec& spec, double x_motor, double v_motor, double x_load,
