@@ -366,8 +366,7 @@ std::vector<KeyInfo> all_keys() {
 std::string resolved_ini(const Scenario& s) {
   std::ostringstream out;
   if (!s.rig_file.empty())
-    out << "# rig " << s.rig_file.lexically_normal().string()
-        << ": its [plant] and [friction] keys are inline\n";
+    out << "# rig " << s.rig_file.lexically_normal().string() << ": its keys are inline\n";
   std::string section;
   const auto emit = [&](const std::string& key, const std::string& value) {
     const std::string head = key.substr(0, key.find('.'));
