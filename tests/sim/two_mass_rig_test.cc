@@ -7,12 +7,16 @@
 // map has trace 2 - w^2 dt^2 and determinant 1, so a mode of w comes out at
 // 2 asin(w dt/2)/dt = w (1 + (w dt)^2/24 + ...): too fast by that second-order term, with
 // no numerical damping. The measured frequencies must sit within 10 % of that term above
-// the analytic ones.
+// the analytic ones. A swept sine of the open loop (the motor's position per unit force,
+// the rigid-body drift fitted out) follows the analytic two-mass response within 1 %,
+// with its dip at w_ar and its peak at w_r.
 #include "sim/two_mass_rig.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include "friction/registry.h"
@@ -93,6 +97,52 @@ TEST(TwoMassRig, LoadAgainstAHeldMotorOscillatesAtTheAntiResonance) {
   const double w_ar = sim::anti_resonance(two_mass().two_mass);
   EXPECT_NEAR(w_ar, std::sqrt(kStiffness / kLoadMass), 1e-12);
   expect_second_order_above(frequency(load, kDt), w_ar, kDt);
+}
+
+// |X_m/F|(w) from driving the motor with F sin(w t): least squares of the motor's position
+// over the last half of the run against 1, t, sin, cos (the rigid-body drift removed)
+double motor_gain(double w, double damping) {
+  sim::RigParameters p = two_mass();
+  p.two_mass.damping = damping;
+  sim::Rig rig(p, model("none"), model("none"));
+  const int ticks = 20000, from = 10000;
+  Eigen::MatrixXd basis(ticks - from, 4);
+  Eigen::VectorXd x(ticks - from);
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k * kDt;
+    if (k >= from) {
+      basis.row(k - from) << 1.0, t, std::sin(w * t), std::cos(w * t);
+      x(k - from) = rig.motor_position();
+    }
+    rig.step(std::sin(w * t));
+  }
+  const Eigen::VectorXd fit = basis.colPivHouseholderQr().solve(x);
+  return std::hypot(fit(2), fit(3));
+}
+
+TEST(TwoMassRig, SweptSineShowsTheAntiResonanceZeroAndTheResonancePeak) {
+  // X_m/F = (M_l s^2 + c s + k) / (s^2 (M_m M_l s^2 + c (M_m + M_l) s + k (M_m + M_l)))
+  const double c = 4.0;  // N s/m: the transient decays in about 1/(zeta w_r) = 0.4 s
+  const auto analytic = [&](double w) {
+    const std::complex<double> s(0, w);
+    return std::abs((kLoadMass * s * s + c * s + kStiffness) /
+                    (s * s *
+                     (kMotorMass * kLoadMass * s * s + c * (kMotorMass + kLoadMass) * s +
+                      kStiffness * (kMotorMass + kLoadMass))));
+  };
+  const double w_ar = sim::anti_resonance(two_mass().two_mass);
+  const double w_r = sim::resonance(two_mass().two_mass, kMotorMass);
+  for (const double w : {0.5 * w_ar, w_ar, 0.5 * (w_ar + w_r), w_r, 2 * w_r}) {
+    // first order in dt through the explicit damper: a few c dt/M_m = 4e-3 at most
+    EXPECT_NEAR(motor_gain(w, c) / analytic(w), 1, 1e-2) << "w = " << w;
+  }
+  // the dip and the peak against the rigid body's 1/((M_m + M_l) w^2): at w_ar the motor
+  // barely moves (0.15 of it, analytically), at w_r it swings 13 times as far
+  const auto relative = [&](double w) {
+    return motor_gain(w, c) * (kMotorMass + kLoadMass) * w * w;
+  };
+  EXPECT_LT(relative(w_ar), 0.2);
+  EXPECT_GT(relative(w_r), 10);
 }
 
 TEST(TwoMassRig, TheEncoderReadsItsSideAndEachBodyHasItsFriction) {
