@@ -11,8 +11,9 @@
 // factor 2 to spare), and the error must shrink when dt is halved. Hand estimates bound
 // them too (the scenario files derive them): stick-slip period 7.6 s and peak speed
 // 0.47 m/s with Coulomb friction and no viscous term are upper bounds, the minimum
-// friction lies above 2 F_c - F_s = 0.5 N; break-away between F_c and F_s, at F/rate;
-// pre-sliding stiffness 0.9925 sigma0.
+// friction lies above 2 F_c - F_s = 0.5 N; with the viscous term the slip is a damped
+// swing solved in closed form (period and peak speed within 3 %); break-away between F_c
+// and F_s, at F/rate; pre-sliding stiffness 0.9925 sigma0.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -153,6 +154,35 @@ void expect_first_order(const char* what, double at_dt, double at_half_dt, doubl
   EXPECT_LT(error_half, 0.75 * error) << what << ": " << at_half_dt << " vs " << reference;
 }
 
+// The stick-slip cycle in closed form with friction F_c + sigma2 v while slipping (the
+// Stribeck drop and the bristles left out): in the anchor's frame y = x - x_a the slip is
+// a damped oscillation, M y'' + sigma2 y' + k y = -F_c - sigma2 v_a, from the break-away
+// y = -F_s/k, y' = -v_a until the body stops (y' = -v_a again); the stick that follows
+// lasts until the spring force is back at F_s, (F_s - F_end)/(k v_a).
+struct StickSlipEstimate {
+  double period, peak_speed, slip_end_force;
+};
+StickSlipEstimate closed_form_stick_slip(double k, double v_a) {
+  const double y_eq = -(kFc + kSigma2 * v_a) / k, a = kSigma2 / (2 * kMass);
+  const double wd = std::sqrt(k / kMass - a * a);
+  const double A = -kFs / k - y_eq, B = (-v_a + a * A) / wd;
+  const auto y = [&](double t) {
+    return y_eq + std::exp(-a * t) * (A * std::cos(wd * t) + B * std::sin(wd * t));
+  };
+  const auto speed = [&](double t) {  // x' = y' + v_a
+    return v_a + std::exp(-a * t) *
+                     ((wd * B - a * A) * std::cos(wd * t) - (a * B + wd * A) * std::sin(wd * t));
+  };
+  // the speed rises from 0 and falls back through 0 between a quarter and three quarters
+  // of the period 2 pi/wd (positive at the one, negative at the other): bisect there
+  double lo = 0.5 * M_PI / wd, hi = 1.5 * M_PI / wd, peak = 0;
+  if (!(speed(lo) > 0 && speed(hi) < 0)) return {NAN, NAN, NAN};
+  for (int i = 0; i <= 1000; ++i) peak = std::max(peak, speed(hi * i / 1000));
+  for (int i = 0; i < 100; ++i) (speed(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  const double slip_end_force = -k * y(lo);
+  return {lo + (kFs - slip_end_force) / (k * v_a), peak, slip_end_force};
+}
+
 TEST(Benchmarks, StickSlipMatchesAnRk4ReferenceAndTheHandEstimates) {
   const Reference ref = reference({.spring = 2, .anchor_speed = 0.1, .duration = 30});
   const sim::BenchmarkQuantities q = simulated("lugre_stick_slip.ini", 1e-4);
@@ -171,6 +201,12 @@ TEST(Benchmarks, StickSlipMatchesAnRk4ReferenceAndTheHandEstimates) {
   EXPECT_LT(*q.period, 7.6);
   EXPECT_LT(q.peak_slip_speed, 0.47);
   EXPECT_GT(*q.min_friction, 2 * kFc - kFs);
+  // with it, in closed form (6.45 s, 0.377 m/s): LuGre's Stribeck drop and bristles move
+  // the cycle by 1.5 % and 2 %
+  const StickSlipEstimate estimate = closed_form_stick_slip(2, 0.1);
+  EXPECT_NEAR(*q.period / estimate.period, 1, 0.03);
+  EXPECT_NEAR(q.peak_slip_speed / estimate.peak_speed, 1, 0.03);
+  EXPECT_NEAR(*q.min_friction / estimate.slip_end_force, 1, 0.1);
   EXPECT_GT(q.peak_friction, kFc);
   EXPECT_LE(q.peak_friction, kFs);
 }
