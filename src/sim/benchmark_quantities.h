@@ -4,7 +4,7 @@
 //   rows -> [benchmark watch] -> stick-slip period, peak and minimum friction, peak slip
 //                                speed; break-away force and time; pre-sliding stiffness
 //
-//   stick_slip  (Canudas de Wit et al. 1995, Fig. 6: a spring pulled at constant speed)
+//   stick_slip  (Canudas de Wit et al. 1995: a spring pulled at constant speed)
 //     a slip starts when v rises above slip_speed (the crossing time interpolated between
 //     rows) and ends when it falls back; period: the mean time between slip starts after
 //     the first; peak friction: the largest F; minimum friction: the smallest F after the
