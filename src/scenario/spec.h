@@ -13,9 +13,12 @@
 #include <string>
 
 #include "friction/friction_model.h"
+#include "sim/benchmark_quantities.h"
 #include "sim/open_loop.h"
 #include "sim/signal.h"
 #include "sim/simulation.h"
+#include "sim/spring.h"
+#include "sim/two_mass_rig.h"
 #include "util/enum_codec.h"
 
 namespace sliderlab::scenario {
@@ -143,6 +146,17 @@ struct Scenario {
   double sensor_seed = 1;                 // a whole number, for sim::SensorSpec::seed
   double observer_velocity_deadband = 0;  // m/s
 
+  // compliance, off by default: a spring-damper to a moving anchor (the load's, on a
+  // two-mass rig), and a load body coupled to the slider (then the motor)
+  sim::SpringSpec spring;  // its anchor signal is `anchor` below
+  sim::SignalSpec anchor;  // m
+  sim::TwoMassSpec two_mass;
+  std::string load_friction_model = "none";  // a name of the friction registry
+  friction::ZeroSpeedMode load_zero_speed = friction::ZeroSpeedMode::naive;
+  std::map<std::string, std::string> load_friction_parameters;  // key -> text, as given
+
+  sim::BenchmarkSpec benchmark;  // the literature's quantities `run` measures (none)
+
   // every key with its final value, as INI text (for the run's record)
   std::string resolved_ini;
   // every key some source gave (defaults excluded) -> that source, for unused.h
@@ -154,6 +168,13 @@ struct Scenario {
   double controller_sample_time() const { return sample_time.value_or(dt); }
   // controller sample / physics tick (a whole number once validated)
   int sample_ratio() const;
+
+  bool two_mass_rig() const { return two_mass.active(); }
+  sim::SpringSpec spring_with_anchor() const {
+    sim::SpringSpec with = spring;
+    with.anchor = anchor;
+    return with;
+  }
 };
 
 }  // namespace sliderlab::scenario

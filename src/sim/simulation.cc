@@ -14,7 +14,8 @@ Simulation::Simulation(SimulationSetup setup)
       compensation_line_(setup_.delay_ticks) {
   if (!setup_.controller) throw std::invalid_argument("simulation: a controller is required");
   friction_ = setup_.friction.get();
-  rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction));
+  rig_ = std::make_unique<Rig>(setup_.rig, std::move(setup_.friction),
+                               std::move(setup_.load_friction));
   ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
   if (setup_.observer) setup_.observer->reset(rig_->velocity());
@@ -57,7 +58,9 @@ bool Simulation::tick(report::TraceSink& sink) {
   row.F = rig_->last_friction();
   last_u_ = row.u;
   last_u_delayed_ = row.u_delayed;
-  sink.add(row, friction_ ? friction_->breakaway(t) : 0.0);
+  // a spring or a load adds force the stall verdict does not see: no verdict then
+  const bool compliant = setup_.rig.spring.active() || setup_.rig.two_mass.active();
+  sink.add(row, friction_ && !compliant ? friction_->breakaway(t) : 0.0);
   ++tick_;
 
   const double p = rig_->position();
