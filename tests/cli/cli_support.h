@@ -22,6 +22,15 @@ struct CommandResult {
   std::string err;
 };
 
+// ASan keeps freed blocks in its quarantine (up to 256 MB), so a child's peak RSS grows
+// with the number of its allocations, not with what it keeps: memory bounds are measured
+// in the Release build
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kPeakRssMeasurable = false;
+#else
+inline constexpr bool kPeakRssMeasurable = true;
+#endif
+
 inline std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;

@@ -27,6 +27,10 @@ constexpr long kMarginKb = 8 * 1024;
 
 class MemoryBound : public testing::CommandTest {
  protected:
+  void SetUp() override {
+    testing::CommandTest::SetUp();
+    if (!testing::kPeakRssMeasurable) GTEST_SKIP() << "peak RSS is not the run's under ASan";
+  }
   // peak RSS, kB, of `sliderlab run` for duration s; the run must succeed
   long peak_kb(double duration, long trace_every) {
     const fs::path out =

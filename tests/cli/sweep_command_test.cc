@@ -155,6 +155,7 @@ TEST_F(SweepCommand, ResumeRefusesAnotherCommandAndLeavesTheFolderAlone) {
 }
 
 TEST_F(SweepCommand, PeakMemoryDoesNotGrowWithThePoints) {
+  if (!testing::kPeakRssMeasurable) GTEST_SKIP() << "peak RSS is not the sweep's under ASan";
   Child few = Child::start(words(dir_ / "few", "1,5", "1,1.2", "0.5", {"-j", "2"}));
   ASSERT_EQ(few.wait(), 0);
   Child many = Child::start(words(dir_ / "many", "1:20:20", "1:2:20", "0.5", {"-j", "2"}));
