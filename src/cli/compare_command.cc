@@ -21,8 +21,8 @@ const RunsCommand kCompare{
     .name = "compare",
     .folder_suffix = "-compare",
     .writes =
-        "Runs the scenario once per case into OUT/<case>/ and writes OUT/comparison.csv "
-        "and OUT/comparison.md.",
+        "Runs the scenario once per case (the file's [case NAME] sections in file order) "
+        "into OUT/<case>/ and writes OUT/comparison.csv and OUT/comparison.md.",
 };
 
 std::string joined(const std::vector<std::string>& names, const std::string& separator) {
@@ -39,24 +39,24 @@ std::string known_case_names() {
 
 po::options_description compare_options() {
   po::options_description options = runs_options(kCompare);
-  const std::string cases = "comma-separated cases (default " +
-                            joined(scenario::default_case_names(), ",") +
-                            "); known: " + known_case_names();
+  const std::string cases =
+      "comma-separated cases: the file's [case NAME] sections, all by "
+      "default; a file without any has " +
+      known_case_names() + " (default " + joined(scenario::default_case_names(), ",") + ")";
   options.add_options()("cases", po::value<std::string>(), cases.c_str());
   return options;
 }
 
-// the cases named by --cases, each checked before any is loaded
-std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values) {
-  const std::vector<std::string> names = values.count("cases")
-                                             ? split_list(values["cases"].as<std::string>())
-                                             : scenario::default_case_names();
+// the cases named by --cases among the file's, each checked before any is loaded
+std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values,
+                                                const scenario::CaseSet& set) {
+  const std::vector<std::string> names =
+      values.count("cases") ? split_list(values["cases"].as<std::string>()) : set.defaults;
   std::vector<const scenario::Case*> cases;
   for (const std::string& name : names) {
-    cases.push_back(scenario::find_case(name));
+    cases.push_back(set.find(name));
     if (!cases.back())
-      throw UsageError("command line: --cases: unknown case '" + name + "' (" + known_case_names() +
-                       ")");
+      throw UsageError("command line: --cases: unknown case '" + name + "' (" + set.names() + ")");
     if (std::find(cases.begin(), cases.end() - 1, cases.back()) != cases.end() - 1)
       throw UsageError("command line: --cases: '" + name + "' is given twice");
   }
@@ -79,7 +79,8 @@ int compare_main(const std::vector<std::string>& args) {
   if (!parsed) return kExitOk;
   RunsOptions& options = parsed->options;
   std::vector<Run> runs;
-  for (const scenario::Case* c : chosen_cases(parsed->values))
+  const scenario::CaseSet set = scenario::cases_of(options.scenario);
+  for (const scenario::Case* c : chosen_cases(parsed->values, set))
     runs.push_back(
         {c->name,
          scenario::load(options.scenario, scenario::with_case(load_options(options), *c)),

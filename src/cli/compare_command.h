@@ -3,8 +3,8 @@
 //
 // Writes OUT/<case>/ as `run` does for each case, OUT/comparison.csv, OUT/comparison.md
 // and OUT/comparison.png, and with --render one lane per case in OUT/render. OUT defaults
-// to out/<scenario.name>-compare; the cases default to no_friction, uncompensated,
-// compensated.
+// to out/<scenario.name>-compare; the cases default to the file's own `[case NAME]`
+// sections in file order, else to no_friction, uncompensated, compensated.
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "scenario/scenario.h"
+#include "scenario/sections.h"
 
 namespace sliderlab::cli {
 
@@ -17,6 +18,13 @@ int keys_main(const std::vector<std::string>& args) {
     std::printf("%-34s %-12s %-10s %s\n", key.key.c_str(),
                 key.default_value.empty() ? "-" : key.default_value.c_str(),
                 key.unit.empty() ? "-" : key.unit.c_str(), key.meaning.c_str());
+  // the named sections a scenario file may add (scenario/sections.h)
+  std::printf("\n[case NAME]: a variant run by compare and check, keys set over the scenario\n");
+  for (const auto& key : scenario::case_section_keys())
+    std::printf("  %-32s %s\n", key.key.c_str(), key.meaning.c_str());
+  std::printf("[claim NAME]: a thesis claim about the cases, evaluated by check\n");
+  for (const auto& key : scenario::claim_section_keys())
+    std::printf("  %-32s %s\n", key.key.c_str(), key.meaning.c_str());
   return kExitOk;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scenario/keys.h"
+#include "scenario/sections.h"
 #include "scenario/sources.h"
 #include "scenario/validate.h"
 
@@ -90,6 +91,8 @@ std::vector<KeyInfo> keys_meaning(const std::string& key) {
   return found;
 }
 
+}  // namespace
+
 // A near spelling (at most two edits) wins; else keys whose meaning names the word; else a
 // spelling three edits away.
 std::string unknown_key_message(std::string key) {
@@ -112,6 +115,8 @@ std::string unknown_key_message(std::string key) {
                    gist(by_meaning[i]) + ")";
   return unknown + " (did you mean " + suggestions + "?)";
 }
+
+namespace {
 
 // an error quoting a binary file stays one readable line
 std::string printable(std::string text) {
@@ -268,7 +273,7 @@ void refuse_clashes(const LoadOptions& options, const po::parsed_options& comman
   }
 }
 
-Scenario load_sources(std::istream* scenario_stream, const std::string& scenario_source,
+Scenario load_sources(const std::string* scenario_text, const std::string& scenario_source,
                       const std::filesystem::path& scenario_path, const LoadOptions& options) {
   Sources sources;
   po::variables_map vm;
@@ -278,8 +283,12 @@ Scenario load_sources(std::istream* scenario_stream, const std::string& scenario
       parse_source("command line", nullptr, &options.command_line, sources);
   refuse_clashes(options, command_line);
   po::store(command_line, vm);
-  if (scenario_stream)
-    po::store(parse_source(scenario_source, scenario_stream, nullptr, sources), vm);
+  if (scenario_text) {
+    // the file's own keys, without its [case] and [claim] sections (sections.h)
+    std::istringstream scenario_stream(
+        split_sections(*scenario_text, scenario_source).scenario_text);
+    po::store(parse_source(scenario_source, &scenario_stream, nullptr, sources), vm);
+  }
 
   Scenario s;
   s.file = scenario_path;
@@ -304,15 +313,22 @@ Scenario load_sources(std::istream* scenario_stream, const std::string& scenario
 
 }  // namespace
 
-Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
+std::string read_scenario_text(const std::filesystem::path& file) {
   std::ifstream in = open_file(file, "scenario");
-  return load_sources(&in, file.string(), file, options);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(printable(file.string()) + ": cannot read scenario file");
+  return text.str();
+}
+
+Scenario load(const std::filesystem::path& file, const LoadOptions& options) {
+  const std::string text = read_scenario_text(file);
+  return load_sources(&text, file.string(), file, options);
 }
 
 Scenario load_text(const std::string& ini, const std::string& source_name,
                    const LoadOptions& options) {
-  std::istringstream in(ini);
-  return load_sources(&in, source_name, std::filesystem::path(source_name), options);
+  return load_sources(&ini, source_name, std::filesystem::path(source_name), options);
 }
 
 }  // namespace sliderlab::scenario

@@ -29,6 +29,12 @@ struct LoadOptions {
 
 // Parses and validates; throws ScenarioError.
 Scenario load(const std::filesystem::path& file, const LoadOptions& options = {});
+// The text of a scenario file: a regular file of at most 4 MiB. Throws ScenarioError.
+std::string read_scenario_text(const std::filesystem::path& file);
+
+// "unknown key 'KEY'" with a near spelling or keys whose meaning names its words.
+std::string unknown_key_message(std::string key);
+
 // The same from INI text (scenario only, no rig file unless it names one).
 Scenario load_text(const std::string& ini, const std::string& source_name,
                    const LoadOptions& options = {});

@@ -1,0 +1,54 @@
+// A scenario file's named sections: `[case NAME]` (keys set over the scenario) and
+// `[claim NAME]` (a thesis claim about the cases), split from the scenario's own keys.
+//
+//   file text → [split at the section headers] → the scenario's text (every other line,
+//     case and claim lines blanked) for the key parser; the cases and the claims, in
+//     file order, each with its keys
+//
+// The split is here, before Boost.Program_options, because a case sets keys of other
+// sections (`observer.enabled = false` inside `[case uncompensated]`), which an INI
+// section cannot hold. A case or claim line that is not `key = value`, a key a case or
+// claim cannot hold, a name given twice, is a one-line error naming the file, the case or
+// claim and the key.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sliderlab::scenario {
+
+struct CaseSection {
+  std::string name;     // a word: letters, digits, '_', not starting with a digit
+  std::string meaning;  // one line (`meaning = ...`)
+  std::string figure;   // the thesis figure it reproduces (`figure = Fig. 4.1`)
+  std::vector<std::pair<std::string, std::string>> keys;  // scenario key, value, file order
+};
+
+struct ClaimSection {
+  std::string name;
+  std::string reference;     // `ref`: thesis section and figure, "4.1, Fig. 4.1"
+  std::string text;          // the claim in words
+  std::string expression;    // `expr`: over case.metric names
+  bool expect_holds = true;  // `expect = holds | does_not_hold`
+  std::string reason;        // `reason`: what is measured instead (required for does_not_hold)
+};
+
+struct ScenarioSections {
+  std::string scenario_text;  // the file with case and claim lines blanked
+  std::vector<CaseSection> cases;
+  std::vector<ClaimSection> claims;
+};
+
+// source names the file in errors. Throws ScenarioError.
+ScenarioSections split_sections(const std::string& text, const std::string& source);
+
+// The keys a case or claim may hold besides scenario keys, for `sliderlab keys`.
+struct SectionKey {
+  std::string key;
+  std::string meaning;
+};
+const std::vector<SectionKey>& case_section_keys();   // meaning, figure (+ any scenario key)
+const std::vector<SectionKey>& claim_section_keys();  // ref, text, expr, expect, reason
+
+}  // namespace sliderlab::scenario
