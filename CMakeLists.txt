@@ -83,6 +83,10 @@ sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim
 sliderlab_library(sliderlab_sweep src/sweep sliderlab_scenario sliderlab_report
                   nlohmann_json::nlohmann_json)
 target_compile_definitions(sliderlab_sweep PRIVATE SLIDERLAB_VERSION="${PROJECT_VERSION}")
+# check: a scenario's claims ([claim] sections) evaluated on its cases' metrics (muparser);
+# no printing, so the check command and the HTML report share it
+sliderlab_library(sliderlab_check src/check sliderlab_scenario sliderlab_sweep sliderlab_report
+                  PkgConfig::MUPARSER nlohmann_json::nlohmann_json)
 
 if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
@@ -100,7 +104,7 @@ list(FILTER cli_sources EXCLUDE REGEX "/main\\.cc$")
 add_library(sliderlab_cli STATIC ${cli_sources})
 target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings
-                      PUBLIC sliderlab_scenario sliderlab_report sliderlab_sweep)
+                      PUBLIC sliderlab_scenario sliderlab_report sliderlab_sweep sliderlab_check)
 if(TARGET sliderlab_render)
   # only the checks: the drawing runs in sliderlab-render, started beside sliderlab
   target_link_libraries(sliderlab_cli PUBLIC sliderlab_render_check)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/analyze_command.h"
+#include "cli/check_command.h"
 #include "cli/compare_command.h"
 #include "cli/design_command.h"
 #include "cli/exit_codes.h"
@@ -31,7 +32,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"run", run_main},         {"compare", compare_main}, {"sweep", sweep_main},
     {"keys", keys_main},       {"design", design_main},   {"friction", friction_main},
-    {"analyze", analyze_main}, {"merge", merge_main},
+    {"analyze", analyze_main}, {"merge", merge_main},     {"check", check_main},
 #ifdef SLIDERLAB_HAVE_RENDER
     {"render", render_main},
 #endif
@@ -42,8 +43,10 @@ void print_help() {
       << "usage: sliderlab COMMAND [arguments]\n\n"
          "commands:\n"
          "  run SCENARIO      simulate one scenario headless (trace, metrics, plot)\n"
-         "  compare SCENARIO  no friction / uncompensated / compensated, side by side\n"
+         "  compare SCENARIO  the scenario's cases (no friction / uncompensated / ...) side by "
+         "side\n"
          "  sweep SCENARIO    metrics over a grid of key values (--grid KEY=V1,V2,...)\n"
+         "  check SCENARIO... run the cases, evaluate the thesis' claims ([claim] sections)\n"
          "  merge OUT...      join the shards of a sweep (sweep --shard I/N) into one\n"
          "  design SCENARIO   the loops' internal controllers, closed loops, poles, residuals\n"
          "  analyze SCENARIO  margins, Nyquist curves and stability verdict of the loops\n"

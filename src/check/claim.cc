@@ -1,0 +1,163 @@
+#include "check/claim.h"
+
+#include <muParser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+#include "sweep/sweep_table.h"
+
+namespace sliderlab::check {
+
+namespace {
+
+constexpr const char* kNameChars =
+    "0123456789_abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ.";
+
+double logical_not(double x) {
+  return x == 0 ? 1 : 0;
+}
+
+// A parser whose unknown names become variables, noted in first-use order; muparser
+// keeps their addresses, so they live in a map that never moves its nodes.
+struct ClaimParser {
+  explicit ClaimParser(const std::string& expression) {
+    parser.DefineNameChars(kNameChars);
+    parser.DefineInfixOprt("!", logical_not);
+    parser.SetVarFactory(&ClaimParser::make_variable, this);
+    try {
+      parser.SetExpr(expression);
+      parser.Eval();  // parses, so every name is known
+    } catch (const mu::Parser::exception_type& e) {
+      throw std::invalid_argument("'" + expression + "': " + e.GetMsg());
+    }
+  }
+  static double* make_variable(const char* name, void* self) {
+    auto* me = static_cast<ClaimParser*>(self);
+    me->order.emplace_back(name);
+    return &me->values[name];
+  }
+  double eval() {
+    try {
+      return parser.Eval();
+    } catch (const mu::Parser::exception_type& e) {
+      throw std::invalid_argument("'" + parser.GetExpr() + "': " + e.GetMsg());
+    }
+  }
+  std::map<std::string, double> values;
+  std::vector<std::string> order;
+  mu::Parser parser;
+};
+
+// a top-level `a OP b` with OP one of < <= > >=, and no other operator at depth 0 that
+// would bind more loosely (&&, ||, ==, !=, ?:)
+struct Comparison {
+  std::string left, right;
+  bool less = true;  // < or <=: margin right - left; else left - right
+};
+
+std::optional<Comparison> top_comparison(const std::string& e) {
+  int depth = 0;
+  std::optional<size_t> at;
+  size_t width = 0;
+  for (size_t i = 0; i < e.size(); ++i) {
+    const char c = e[i];
+    const char next = i + 1 < e.size() ? e[i + 1] : '\0';
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth != 0) continue;
+    if (c == '&' || c == '|' || c == '?' || c == ',' || (c == '=' && next == '=') ||
+        (c == '!' && next == '='))
+      return std::nullopt;
+    if (c == '<' || c == '>') {
+      if (at) return std::nullopt;  // a chain: no single margin
+      at = i;
+      width = next == '=' ? 2 : 1;
+      i += width - 1;
+    }
+  }
+  if (!at) return std::nullopt;
+  return Comparison{e.substr(0, *at), e.substr(*at + width), e[*at] == '<'};
+}
+
+// copies the cases' values into the parser's variables
+void bind(ClaimParser& p, const std::map<std::string, std::map<std::string, double>>& cases) {
+  for (auto& [name, value] : p.values) {
+    const size_t dot = name.find('.');
+    value = cases.at(name.substr(0, dot)).at(name.substr(dot + 1));
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& claim_metrics() {
+  return sweep::metric_columns();
+}
+
+std::map<std::string, double> metric_values(const report::Metrics& metrics) {
+  // a sweep row is the one place every metric becomes text; its cells read back exactly
+  const std::vector<std::string> cells = sweep::split_cells(sweep::row_line(0, {}, metrics));
+  std::map<std::string, double> values;
+  for (size_t i = 0; i < claim_metrics().size(); ++i) {
+    const std::string& cell = cells.at(i + 1);
+    std::string text = cell;
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    values[claim_metrics()[i]] = text.empty()      ? NAN
+                                 : text == "true"  ? 1.0
+                                 : text == "false" ? 0.0
+                                                   : std::strtod(text.c_str(), nullptr);
+  }
+  return values;
+}
+
+double metric_value(const report::Metrics& metrics, const std::string& metric) {
+  const std::map<std::string, double> values = metric_values(metrics);
+  const auto found = values.find(metric);
+  if (found == values.end()) throw std::invalid_argument("unknown metric '" + metric + "'");
+  return found->second;
+}
+
+std::vector<std::string> claim_names(const std::string& expression) {
+  return ClaimParser(expression).order;
+}
+
+std::optional<std::string> unknown_name(const std::vector<std::string>& names,
+                                        const std::vector<std::string>& cases) {
+  for (const std::string& name : names) {
+    const size_t dot = name.find('.');
+    if (dot == std::string::npos) return "'" + name + "' is not CASE.METRIC";
+    const std::string c = name.substr(0, dot), metric = name.substr(dot + 1);
+    if (std::find(cases.begin(), cases.end(), c) == cases.end())
+      return "unknown case '" + c + "' in '" + name + "'";
+    const auto& metrics = claim_metrics();
+    if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end())
+      return "unknown metric '" + metric + "' in '" + name + "'";
+  }
+  return std::nullopt;
+}
+
+ClaimValue evaluate_claim(const std::string& expression,
+                          const std::map<std::string, std::map<std::string, double>>& cases) {
+  ClaimParser whole(expression);
+  std::vector<std::string> case_names;
+  for (const auto& [name, metrics] : cases) case_names.push_back(name);
+  if (const auto unknown = unknown_name(whole.order, case_names))
+    throw std::invalid_argument(*unknown);
+  bind(whole, cases);
+  ClaimValue value;
+  value.holds = whole.eval() != 0;
+  if (const auto comparison = top_comparison(expression)) {
+    ClaimParser left(comparison->left), right(comparison->right);
+    bind(left, cases);
+    bind(right, cases);
+    const double a = left.eval(), b = right.eval();
+    const double margin = comparison->less ? b - a : a - b;
+    if (std::isfinite(margin)) value.margin = margin;
+  }
+  return value;
+}
+
+}  // namespace sliderlab::check

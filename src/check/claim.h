@@ -1,0 +1,55 @@
+// A claim's expression over case metrics, evaluated (muparser), with its margin.
+//
+//   "compensated.iae <= 0.5 * uncompensated.iae" + each case's metrics
+//     → [names checked against the cases and the metric set] → holds?, margin
+//
+// Names are CASE.METRIC: a case of the scenario and a metric of a sweep row
+// (sweep::metric_columns(): iae, steady_state_error, settled, diverged, ...). Flags read
+// 1 or 0; a metric with no value (no settling time for a run that never settles) reads
+// NaN, so a comparison with it does not hold. muparser's operators apply: < <= > >= == !=
+// && || + - * / ^, abs(), min(), max(), and `!` for not.
+//
+// The margin says by how much a claim holds (> 0) or fails (< 0), in the units of its
+// two sides: for `a < b` and `a <= b` it is b - a, for `a > b` and `a >= b` it is a - b.
+// Any other expression (a flag, a conjunction) has none.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/metrics.h"
+
+namespace sliderlab::check {
+
+// The metric names a claim may use, in sweep-row order.
+const std::vector<std::string>& claim_metrics();
+
+// The value of one metric of a run as a claim reads it.
+double metric_value(const report::Metrics& metrics, const std::string& metric);
+
+// Every metric of a run by name.
+std::map<std::string, double> metric_values(const report::Metrics& metrics);
+
+// The CASE.METRIC names an expression uses, in first-use order. Throws std::invalid_argument
+// with muparser's message for an expression that does not parse.
+std::vector<std::string> claim_names(const std::string& expression);
+
+// The first name that is not a known case or metric: "unknown case 'x' in 'x.iae'";
+// nullopt when every name is known.
+std::optional<std::string> unknown_name(const std::vector<std::string>& names,
+                                        const std::vector<std::string>& cases);
+
+struct ClaimValue {
+  bool holds = false;
+  std::optional<double> margin;  // see above; none for flags, conjunctions, NaN sides
+};
+
+// cases: each case's metric values (metric_values). Throws std::invalid_argument for an
+// expression that does not parse or names something unknown.
+ClaimValue evaluate_claim(const std::string& expression,
+                          const std::map<std::string, std::map<std::string, double>>& cases);
+
+}  // namespace sliderlab::check

@@ -1,0 +1,112 @@
+#include "cli/check_command.h"
+
+#include <iostream>
+
+#include "check/check.h"
+#include "check/check_table.h"
+#include "cli/command_line.h"
+#include "cli/exit_codes.h"
+#include "cli/output_folder.h"
+#include "cli/runs.h"
+#include "util/atomic_file.h"
+#include "util/progress.h"
+#include "util/work_limits.h"
+
+namespace sliderlab::cli {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+po::options_description check_options() {
+  po::options_description d("check options");
+  d.add_options()("help,h", "this help")("json", po::value<std::string>(),
+                                         "FILE: also write the result as JSON")(
+      "markdown", po::bool_switch(),
+      "print the README's table (thesis, command, what you see, verdict) instead")(
+      "out,o", po::value<std::string>(),
+      "DIR: keep each case's trace.csv, metrics.json, scenario.ini in DIR/<scenario>/<case>")(
+      "quiet,q", po::bool_switch(), "print nothing but errors")(
+      "force", po::bool_switch(), "allow 100 times the usual ticks and delay slots");
+  return d;
+}
+
+void print_usage(const po::options_description& options) {
+  std::cout << "usage: sliderlab check SCENARIO.ini...|DIR [options]\n\n"
+               "Runs each scenario's cases ([case NAME] sections, else no_friction,\n"
+               "uncompensated, compensated) and evaluates its [claim NAME] sections; prints\n"
+               "claim, thesis reference, expected and observed verdict and the margin (b - a\n"
+               "for a < b or a <= b, a - b for a > b or a >= b; none for a flag). A folder\n"
+               "stands for its *.ini files.\n\n"
+            << options
+            << "\nexit codes: 0 every claim as expected, 4 a claim's verdict differs, 2 bad "
+               "input, 1 failure\n";
+}
+
+// a folder for the JSON that does not exist is bad input, found before any case runs
+void check_json_path(const fs::path& json) {
+  std::error_code error;
+  const fs::path parent = json.has_parent_path() ? json.parent_path() : fs::path(".");
+  if (json.empty() || !fs::is_directory(parent, error))
+    throw UsageError("command line: --json: '" + json.string() + "': no such folder");
+  if (fs::is_directory(json, error))
+    throw UsageError("command line: --json: '" + json.string() + "' is a folder");
+}
+
+}  // namespace
+
+int check_main(const std::vector<std::string>& args) {
+  const po::options_description options = check_options();
+  const CommandLine line = parse_command_line(args, options, Positionals::files_only);
+  const po::variables_map& vm = line.options;
+  if (vm.count("help")) {
+    print_usage(options);
+    return kExitOk;
+  }
+  if (line.files.empty()) throw UsageError("missing SCENARIO.ini or DIR (see --help)");
+  if (vm["force"].as<bool>()) util::lift_work_limits();
+  const bool quiet = vm["quiet"].as<bool>();
+  const std::optional<fs::path> json =
+      vm.count("json") ? std::optional<fs::path>(vm["json"].as<std::string>()) : std::nullopt;
+  if (json) check_json_path(*json);
+  // every scenario prepared before any runs: bad input is reported with nothing done
+  std::vector<check::PreparedCheck> prepared;
+  size_t cases = 0;
+  for (const std::string& given : line.files)
+    for (const fs::path& file : check::scenario_files(given)) {
+      prepared.push_back(check::prepare_check(file));
+      cases += prepared.back().cases.size();
+    }
+  std::optional<OutputFolder> folder;
+  if (vm.count("out")) {
+    folder.emplace(vm["out"].as<std::string>());
+    folder->open();
+  }
+  util::Progress progress("check", cases, "cases", {.quiet = quiet});
+  std::vector<check::ScenarioCheck> checks;
+  for (const check::PreparedCheck& p : prepared) {
+    check::CheckOptions run;
+    const fs::path dir = folder ? folder->path() / safe_folder_name(p.path.stem().string()) : "";
+    run.run_case = [&](const std::string& name, const scenario::Scenario& s) {
+      Run one{name, s, {}, {}};
+      if (folder)
+        write_run(one, dir / name, false);
+      else
+        one.metrics = simulate_metrics(s);
+      progress.advance(1, one.metrics.diverged ? 1 : 0);
+      return one.metrics;
+    };
+    checks.push_back(check::run_check(p, run));
+  }
+  progress.finish();
+  if (json) util::write_file_atomically(*json, check::claims_json(checks));
+  if (!quiet)
+    std::cout << (vm["markdown"].as<bool>() ? check::claims_markdown(checks)
+                                            : check::claims_table(checks));
+  if (folder) folder->commit();
+  for (const check::ScenarioCheck& c : checks)
+    if (!c.as_expected()) return kExitUnexpected;
+  return kExitOk;
+}
+
+}  // namespace sliderlab::cli
