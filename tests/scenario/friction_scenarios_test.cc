@@ -55,11 +55,13 @@ TEST(FrictionScenarios, CoefficientFormScalesForcesByTheNormalLoad) {
   EXPECT_NEAR(stick->force({0, 0.0, 0.121 * normal, 5, 1e-3}), 0.1 * normal, 1e-12);
 }
 
-// The reference flips every 5 s; each move re-excites the observer. Late in each move
-// (2 s after the flip, still sliding) a_hat is within 0.45 N of 6 + sin(0.05 t), which
+// The file's square case: the reference flips every 5 s; each move re-excites the observer. Late in
+// each move (2 s after the flip, still sliding) a_hat is within 0.45 N of 6 + sin(0.05 t), which
 // itself drifts over 2 N in the run: the estimate follows the drift.
 TEST(FrictionScenarios, ObserverFollowsATimeVaryingCoulombLevel) {
-  const auto r = testing::run_file("scenarios/thesis/4_9_time_varying.ini");
+  const auto r =
+      testing::run_file("scenarios/thesis/4_9_time_varying.ini",
+                        {"--position_reference.shape=square", "--position_reference.period=10"});
   ASSERT_FALSE(r.diverged);
   size_t checked = 0;
   double lowest = 1e9, highest = -1e9;
