@@ -74,7 +74,7 @@ inline ScenarioCheck check_scenario(const std::filesystem::path& scenario_file,
   return run_check(prepare_check(scenario_file, options), options);
 }
 
-// The scenario files of a folder (*.ini, sorted by name), or the file itself.
+// The scenario files of a folder (*.ini, in natural order: 4_2 before 4_10), or the file.
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& file_or_folder);
 
 }  // namespace sliderlab::check
