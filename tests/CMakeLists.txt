@@ -50,3 +50,8 @@ foreach(mode slurm_run slurm_sweep parallel_run parallel_sweep)
   set_tests_properties(cluster_${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                        RESOURCE_LOCK sliderlab_cluster)
 endforeach()
+
+# Every chapter-4 claim (scenarios/thesis [claim] sections: observer on against off, and the
+# rest), checked against the verdict this testbed expects; exit 4 names the claims that moved.
+add_test(NAME check_thesis_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/thesis -q
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -104,9 +104,19 @@ int check_main(const std::vector<std::string>& args) {
     std::cout << (vm["markdown"].as<bool>() ? check::claims_markdown(checks)
                                             : check::claims_table(checks));
   if (folder) folder->commit();
+  // one line on stderr, even with --quiet, so a CI log says which claims moved
+  std::string unexpected;
+  size_t count = 0;
   for (const check::ScenarioCheck& c : checks)
-    if (!c.as_expected()) return kExitUnexpected;
-  return kExitOk;
+    for (const check::ClaimResult& claim : c.claims)
+      if (!claim.as_expected()) {
+        unexpected += (count++ ? ", " : "") + c.name + "/" + claim.name;
+        if (unexpected.size() > 200) unexpected.resize(200);
+      }
+  if (count == 0) return kExitOk;
+  std::cerr << "sliderlab check: " << count << (count == 1 ? " claim" : " claims")
+            << " not as expected: " << unexpected << "\n";
+  return kExitUnexpected;
 }
 
 }  // namespace sliderlab::cli

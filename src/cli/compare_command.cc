@@ -56,7 +56,11 @@ std::vector<const scenario::Case*> chosen_cases(const po::variables_map& values,
   for (const std::string& name : names) {
     cases.push_back(set.find(name));
     if (!cases.back())
-      throw UsageError("command line: --cases: unknown case '" + name + "' (" + set.names() + ")");
+      throw UsageError("command line: --cases: unknown case '" +
+                       (name.size() > 40 ? name.substr(0, 40) + "...(" +
+                                               std::to_string(name.size()) + " characters)"
+                                         : name) +
+                       "' (" + set.names() + ")");
     if (std::find(cases.begin(), cases.end() - 1, cases.back()) != cases.end() - 1)
       throw UsageError("command line: --cases: '" + name + "' is given twice");
   }

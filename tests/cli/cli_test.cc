@@ -47,7 +47,9 @@ TEST_F(Cli, SameScenarioGivesIdenticalBytes) {
 
 TEST_F(Cli, CompareRunsTheThreeCasesAndTabulatesThem) {
   const fs::path out = dir_ / "cmp";
-  const Result r = sliderlab("compare " + kScenario + " --no-plot --out '" + out.string() + "'");
+  const Result r = sliderlab("compare " + kScenario +
+                             " --cases no_friction,uncompensated,compensated --no-plot --out '" +
+                             out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"no_friction", "uncompensated", "compensated"}) {
     EXPECT_TRUE(fs::exists(out / name / "trace.csv")) << name;

@@ -58,8 +58,8 @@ TEST_F(Settings, ACompareCaseNeverSilentlyBeatsTheCommandLine) {
                              out.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
-            "sliderlab compare: command line: observer.enabled: case 'compensated' sets it to "
-            "true; drop the key or pick cases with --cases\n");
+            "sliderlab compare: command line: observer.enabled: " + kScenario +
+                ": case 'compensated' sets it to true; drop the key or pick cases with --cases\n");
   EXPECT_FALSE(fs::exists(out));
   // with cases that agree, the key stands
   const Result ok =

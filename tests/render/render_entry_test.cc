@@ -91,9 +91,10 @@ TEST_F(RenderEntryTest, ALongRenderShowsItsProgressToTheLastFrame) {
 
 TEST_F(RenderEntryTest, CompareRenderHasOneLanePerCaseInCaseOrder) {
   const fs::path out = dir_ / "compare";
-  const CommandResult r =
-      sliderlab("compare " + kScenario + " --no-plot -q --scenario.duration=0.6 --render" + kSmall +
-                " --out '" + out.string() + "'");
+  const CommandResult r = sliderlab("compare " + kScenario +
+                                    " --cases no_friction,uncompensated,compensated --no-plot -q "
+                                    "--scenario.duration=0.6 --render" +
+                                    kSmall + " --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "") << "--quiet keeps the render quiet too";
   std::vector<render::Lane> lanes;
