@@ -164,6 +164,21 @@ TEST_F(SignalExit, SigintStopsARunAtTheNextTick) {
   expect_nothing_left(out);
 }
 
+TEST_F(SignalExit, SigtermStopsACheckWithNothingWritten) {
+  const fs::path scenario = dir_ / "long.ini";
+  std::ofstream(scenario) << "[scenario]\nrig = " << SLIDERLAB_SOURCE_DIR
+                          << "/models/thesis_rig.ini\nduration = 1000\n[case a]\n"
+                             "observer.k = 4\n[claim c]\nref = 4.1\nexpr = a.iae > 0\n"
+                             "expect = holds\n";
+  const fs::path out = dir_ / "chk", json = dir_ / "check.json";
+  const pid_t pid =
+      start({"check", scenario.string(), "-q", "--json", json.string(), "--out", out.string()});
+  std::this_thread::sleep_for(2s);
+  EXPECT_EQ(stop(pid, SIGTERM), 143);
+  expect_nothing_left(out);
+  EXPECT_FALSE(fs::exists(json));
+}
+
 TEST_F(SignalExit, SigtermStopsACompare) {
   const fs::path out = dir_ / "cmp";
   const pid_t pid = start(
