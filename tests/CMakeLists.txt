@@ -58,3 +58,8 @@ add_test(NAME report_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh
                  $<TARGET_FILE:sliderlab> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/artifacts)
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Every chapter-4 claim (scenarios/thesis [claim] sections: observer on against off, and the
+# rest), checked against the verdict this testbed expects; exit 4 names the claims that moved.
+add_test(NAME check_thesis_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/thesis -q
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
