@@ -63,3 +63,6 @@ set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # rest), checked against the verdict this testbed expects; exit 4 names the claims that moved.
 add_test(NAME check_thesis_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/thesis -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# and the studies beyond the thesis (a real servo's sensor)
+add_test(NAME check_study_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/studies -q
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -46,8 +46,14 @@ bool natural_less(const std::string& a, const std::string& b) {
 }
 
 std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment) {
-  (void)experiment;
-  return {};
+  // the cases run again, metrics only: a few seconds for the whole thesis
+  const check::ScenarioCheck checked = check::run_check(experiment.claims);
+  std::vector<report::ClaimRow> rows;
+  rows.reserve(checked.claims.size());
+  for (const check::ClaimResult& c : checked.claims)
+    rows.push_back(
+        {c.name, c.reference, c.text, c.expression, c.expected_holds, c.observed_holds, c.margin});
+  return rows;
 }
 
 namespace {
@@ -113,7 +119,11 @@ std::vector<ReportExperiment> load_experiments(const fs::path& dir) {
   const std::vector<ReportSweep> sweeps = load_report_sweeps(dir, names);
   std::vector<ReportExperiment> experiments;
   for (const std::string& name : names) {
-    ReportExperiment e{dir / name, fs::path(name).stem().string(), scenario::load(dir / name), {}};
+    ReportExperiment e{dir / name,
+                       fs::path(name).stem().string(),
+                       scenario::load(dir / name),
+                       {},
+                       check::prepare_check(dir / name)};
     if (safe_folder_name(e.stem) != e.stem)
       throw UsageError(e.file.string() + ": the file name must be [A-Za-z0-9._+-] (its folder)");
     for (const ReportSweep& sweep : sweeps)

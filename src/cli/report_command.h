@@ -24,11 +24,8 @@ struct ReportExperiment;
 // the guarded entry.
 int report_main(const std::vector<std::string>& args);
 
-// The claims shown for an experiment, after its runs (its compare folder is
-// OUT/<stem>/compare/<case>/metrics.json). None until a checker supplies them; the page
-// then says "no claims encoded". A checker's per-claim result {name, reference, text,
-// expression, expected_holds, observed_holds, margin} maps onto report::ClaimRow field by
-// field (claim = name).
+// The experiment's [claim] sections as check/check.h evaluates them, one row each; none
+// (the page says "no claims encoded") for a file without claims.
 std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment);
 
 // "4_2_pp.ini" before "4_10_fixed.ini": runs of digits compare as numbers.

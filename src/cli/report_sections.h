@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "check/check.h"
 #include "cli/report_sweeps.h"
 #include "report/html_page.h"
 #include "report/trace.h"
@@ -28,6 +29,7 @@ struct ReportExperiment {
   std::string stem;            // its file name without .ini: the folder and the anchor
   scenario::Scenario scenario;
   std::vector<ReportSweep> sweeps;
+  check::PreparedCheck claims;  // its cases and claims, every name checked at load
 };
 
 // What the scenario file's leading comment says, as words: "Thesis section 4.1: ...".

@@ -17,12 +17,6 @@ const std::vector<Case>& known_cases() {
       {"unmodified_observer",
        "observer on, integrating u(t) instead of u(t - Td)",
        {{"observer.enabled", "true"}, {"observer.input", "undelayed"}}},
-      // the remedy for a quantised velocity (scenarios/studies/sensor_4_1.ini)
-      {"filtered",
-       "observer on, velocity the difference through a 20 Hz low-pass",
-       {{"observer.enabled", "true"},
-        {"sensor.velocity", "filtered"},
-        {"sensor.velocity_cutoff", "20"}}},
   };
   return cases;
 }

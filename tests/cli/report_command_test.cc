@@ -8,6 +8,7 @@
 #include <fstream>
 #include <regex>
 
+#include "check/check.h"
 #include "cli/cli_support.h"
 #include "cli/command_line.h"
 #include "report/html_page.h"
@@ -43,7 +44,8 @@ class ReportCommand : public testing::CommandTest {
 
 TEST_F(ReportCommand, EveryLinkIsAWrittenFileOrASection) {
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(report_main({scenarios(kSweeps).string(), "--out", out.string(), "-q"}), 0);
+  const fs::path folder = scenarios(kSweeps);
+  ASSERT_EQ(report_main({folder.string(), "--out", out.string(), "-q"}), 0);
   const std::string html = slurp(out / "index.html");
   const std::vector<std::string> links = report::page_links(html);
   ASSERT_FALSE(links.empty());
@@ -72,7 +74,19 @@ TEST_F(ReportCommand, EveryLinkIsAWrittenFileOrASection) {
   // the metrics table: one row per case compare ran, from its comparison.csv
   for (const char* c : {"no_friction", "uncompensated", "compensated"})
     EXPECT_NE(html.find("<tr><td>" + std::string(c) + "</td>"), std::string::npos) << c;
-  EXPECT_NE(html.find("no claims encoded"), std::string::npos);
+  // the claims: each one check evaluates on the same file, and the same count as expected
+  for (const std::string stem : {"4_1_step", "4_2_pp"}) {
+    const check::ScenarioCheck checked = check::check_scenario(folder / (stem + ".ini"));
+    ASSERT_FALSE(checked.claims.empty()) << stem;
+    size_t as_expected = 0;
+    for (const check::ClaimResult& c : checked.claims) {
+      EXPECT_NE(html.find(c.name), std::string::npos) << c.name;
+      as_expected += c.as_expected() ? 1 : 0;
+    }
+    const std::string count =
+        std::to_string(as_expected) + " / " + std::to_string(checked.claims.size());
+    EXPECT_NE(html.find("<td>" + count + "</td>"), std::string::npos) << stem << ": " << count;
+  }
   EXPECT_EQ(html.find("<video"), std::string::npos);  // no --render
 }
 

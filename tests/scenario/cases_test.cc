@@ -52,7 +52,6 @@ TEST(Cases, EachCaseGivesTheScenarioItsNamePromises) {
       {"compensated", "thesis", true, "delayed", "command"},
       {"compensated_actuator", "thesis", true, "delayed", "actuator"},
       {"unmodified_observer", "thesis", true, "undelayed", "command"},
-      {"filtered", "thesis", true, "delayed", "command"},
   };
   ASSERT_EQ(promises.size(), scenario::known_cases().size());
   for (const Promise& p : promises) {
@@ -66,8 +65,6 @@ TEST(Cases, EachCaseGivesTheScenarioItsNamePromises) {
     EXPECT_EQ(recorded(s, "position_loop.K"), "3") << p.name;
     EXPECT_EQ(recorded(s, "plant.delay"), "0.2") << p.name;
   }
-  EXPECT_EQ(recorded(load_case("filtered"), "sensor.velocity"), "filtered");
-  EXPECT_EQ(recorded(load_case("filtered"), "sensor.velocity_cutoff"), "20");
 }
 
 TEST(Cases, EveryKeyACaseSetsIsAScenarioKey) {
