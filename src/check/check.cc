@@ -33,6 +33,7 @@ std::vector<scenario::Case> cases_to_run(const scenario::CaseSet& set,
 // the case names a claim's expression uses
 std::vector<std::string> cases_named(const std::vector<std::string>& names) {
   std::vector<std::string> cases;
+  cases.reserve(names.size());
   for (const std::string& name : names) cases.push_back(name.substr(0, name.find('.')));
   return cases;
 }

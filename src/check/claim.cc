@@ -143,6 +143,7 @@ ClaimValue evaluate_claim(const std::string& expression,
                           const std::map<std::string, std::map<std::string, double>>& cases) {
   ClaimParser whole(expression);
   std::vector<std::string> case_names;
+  case_names.reserve(cases.size());
   for (const auto& [name, metrics] : cases) case_names.push_back(name);
   if (const auto unknown = unknown_name(whole.order, case_names))
     throw std::invalid_argument(*unknown);

@@ -72,6 +72,7 @@ void plot_comparison(const std::vector<Run>& runs,
                      const std::vector<report::PlotRecorder>& overlays, const fs::path& out) {
   if (overlays.empty()) return;
   std::vector<const report::PlotRecorder*> cases;
+  cases.reserve(overlays.size());
   for (const report::PlotRecorder& overlay : overlays) cases.push_back(&overlay);
   report::plot_recorded(cases, runs.front().scenario.name, out / "comparison.png");
 }

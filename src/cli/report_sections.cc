@@ -202,6 +202,7 @@ report::Table metrics_table(const std::string& comparison_csv) {
   for (const size_t i : picked) table.columns.push_back(rows.front()[i]);
   for (size_t r = 1; r < rows.size(); ++r) {
     std::vector<std::string> row;
+    row.reserve(picked.size());
     for (const size_t i : picked) row.push_back(i < rows[r].size() ? readable(rows[r][i]) : "-");
     row.front() = rows[r].front();
     table.rows.push_back(row);
