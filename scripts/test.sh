@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything, checks formatting, runs every test; then the
-# fuzzers for a bounded time (FUZZ_SECONDS each, 30 here). Each stage has a time limit
-# (minutes: TEST_MINUTES, FUZZ_MINUTES) and prints its wall time. SLIDERLAB_CHECKS=quick
-# stops after the first stage; SLIDERLAB_CHECKS=full adds the ASan + UBSan suite
-# (scripts/sanitize.sh) and clang-tidy (scripts/tidy.sh), not yet clean enough for CI.
+# fuzzers for a bounded time (FUZZ_SECONDS each), the whole suite again built with ASan +
+# UBSan (scripts/sanitize.sh) and clang-tidy (scripts/tidy.sh). Each stage has a time limit
+# (minutes: TEST_MINUTES, FUZZ_MINUTES, SANITIZE_MINUTES, TIDY_MINUTES) and prints its wall
+# time. SLIDERLAB_CHECKS=quick stops after the first stage.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 stage() {
@@ -20,6 +20,6 @@ stage "build and tests" "${TEST_MINUTES:-15}" bash -c '
   ctest --test-dir "$1/build" --output-on-failure -j"$(nproc)" --timeout 600' _ "$here"
 [[ ${SLIDERLAB_CHECKS:-all} == quick ]] && exit 0
 FUZZ_SECONDS=${FUZZ_SECONDS:-30} stage "fuzzing" "${FUZZ_MINUTES:-10}" "$here/scripts/fuzz.sh"
-[[ ${SLIDERLAB_CHECKS:-} == full ]] || exit 0
-stage "sanitizers" "${SANITIZE_MINUTES:-30}" "$here/scripts/sanitize.sh"
-stage "clang-tidy" "${TIDY_MINUTES:-20}" "$here/scripts/tidy.sh"
+stage "sanitizers" "${SANITIZE_MINUTES:-25}" "$here/scripts/sanitize.sh"
+stage "clang-tidy" "${TIDY_MINUTES:-15}" "$here/scripts/tidy.sh"
+echo "== all stages: $SECONDS s"
