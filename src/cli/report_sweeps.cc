@@ -1,6 +1,8 @@
 #include "cli/report_sweeps.h"
 
 #include <algorithm>
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/trim.hpp>
 #include <fstream>
 #include <sstream>
 
@@ -13,10 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string trimmed(const std::string& text) {
-  const size_t first = text.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+// spaces, tabs and a CR (a file saved on Windows) around a line or a value
+std::string trimmed_line(const std::string& text) {
+  return boost::algorithm::trim_copy_if(text, boost::algorithm::is_any_of(" \t\r"));
 }
 
 bool is_plain_name(const std::string& name) {
@@ -56,7 +57,7 @@ std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std:
   std::string line;
   for (int number = 1; std::getline(lines, line); ++number) {
     const std::string where = source + ":" + std::to_string(number);
-    line = trimmed(line.substr(0, line.find('#')));
+    line = trimmed_line(line.substr(0, line.find('#')));
     if (line.empty()) continue;
     if (line.front() == '[') {
       std::istringstream words(line.back() == ']' ? line.substr(1, line.size() - 2) : "");
@@ -76,8 +77,8 @@ std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std:
     if (equals == std::string::npos)
       throw UsageError(where + ": expected key = value or [SCENARIO.ini NAME]");
     if (sweeps.empty()) throw UsageError(where + ": a key before the first [SCENARIO.ini NAME]");
-    const std::string key = trimmed(line.substr(0, equals));
-    const std::string value = trimmed(line.substr(equals + 1));
+    const std::string key = trimmed_line(line.substr(0, equals));
+    const std::string value = trimmed_line(line.substr(equals + 1));
     ReportSweep& sweep = sweeps.back();
     if (key == "title") {
       sweep.title = value;

@@ -1,6 +1,8 @@
 #include "scenario/sections.h"
 
 #include <algorithm>
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/trim.hpp>
 #include <cctype>
 #include <set>
 #include <sstream>
@@ -12,10 +14,9 @@ namespace sliderlab::scenario {
 
 namespace {
 
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+// spaces, tabs and a CR (a file saved on Windows) around a line or a value
+std::string trimmed_line(const std::string& text) {
+  return boost::algorithm::trim_copy_if(text, boost::algorithm::is_any_of(" \t\r"));
 }
 
 // a name that is a folder name and an expression variable alike
@@ -123,15 +124,15 @@ ScenarioSections split_sections(const std::string& text, const std::string& sour
   };
   while (std::getline(lines, line)) {
     ++number;
-    const std::string content = trimmed(line.substr(0, line.find('#')));
+    const std::string content = trimmed_line(line.substr(0, line.find('#')));
     const bool header = !content.empty() && content.front() == '[' && content.back() == ']';
-    const std::string title = header ? trimmed(content.substr(1, content.size() - 2)) : "";
+    const std::string title = header ? trimmed_line(content.substr(1, content.size() - 2)) : "";
     const std::string word = title.substr(0, title.find_first_of(" \t"));
     if (header) {
       close();
       current = Current{};
       if (word == "case" || word == "claim") {
-        const std::string name = trimmed(title.substr(word.size()));
+        const std::string name = trimmed_line(title.substr(word.size()));
         current.kind = word == "case" ? Kind::case_section : Kind::claim_section;
         current.label = word + " '" + name + "'";
         if (!is_name(name))
@@ -158,8 +159,8 @@ ScenarioSections split_sections(const std::string& text, const std::string& sour
     if (equals == std::string::npos)
       throw ScenarioError(source + ":" + std::to_string(number) + ": " + current.label +
                           ": expected key = value, not '" + content + "'");
-    const std::string key = trimmed(content.substr(0, equals));
-    const std::string value = trimmed(content.substr(equals + 1));
+    const std::string key = trimmed_line(content.substr(0, equals));
+    const std::string value = trimmed_line(content.substr(equals + 1));
     if (!current.seen.insert(key).second) throw ScenarioError(where, key, "given more than once");
     if (current.kind == Kind::case_section)
       add_case_key(out.cases.back(), key, value, where);
