@@ -23,6 +23,9 @@ targets=("$@")
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 export CCACHE_BASEDIR="$here"
+# these builds carry debug info, for which ccache also hashes the build folder's absolute
+# path unless told not to: without this a fresh clone rebuilds them whole
+export CCACHE_NOHASHDIR=1
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DSLIDERLAB_FUZZ=ON -DSLIDERLAB_WERROR=ON "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"

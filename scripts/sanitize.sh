@@ -9,6 +9,9 @@ build=${SANITIZE_BUILD_DIR:-$here/build-asan}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 export CCACHE_BASEDIR="$here"
+# these builds carry debug info, for which ccache also hashes the build folder's absolute
+# path unless told not to: without this a fresh clone rebuilds them whole
+export CCACHE_NOHASHDIR=1
 # children (the sliderlab binary the tests start, sliderlab-render) inherit these
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
