@@ -127,7 +127,7 @@ std::string option(const char* name, double value) {
 fs::path render_executable() {
   std::error_code error;
   const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  const fs::path beside = (error ? fs::path(".") : self.parent_path()) / kRenderExecutable;
+  fs::path beside = (error ? fs::path(".") : self.parent_path()) / kRenderExecutable;
   if (!util::find_program(beside.string()))
     throw std::runtime_error(beside.string() +
                              ": not found; rendering needs the sliderlab-render executable "

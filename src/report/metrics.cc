@@ -1,8 +1,10 @@
 #include "report/metrics.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -48,7 +50,7 @@ void judge_settling(long rows, long last_outside, double settled_from, double ba
 
 // same bits: a plan's final reference must be the very value the last row holds
 bool same_value(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 }  // namespace

@@ -371,6 +371,7 @@ std::vector<PlotRecorder> record_traces(const std::vector<PlotCase>& cases,
 
 std::vector<const PlotRecorder*> pointers(const std::vector<PlotRecorder>& recorders) {
   std::vector<const PlotRecorder*> out;
+  out.reserve(recorders.size());
   for (const PlotRecorder& r : recorders) out.push_back(&r);
   return out;
 }

@@ -63,6 +63,9 @@ void work(Shared& s, std::size_t window, const std::function<PointOutcome(std::s
 struct Pool {
   Shared& shared;
   std::vector<std::thread> threads;
+  explicit Pool(Shared& s) : shared(s) {}
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
   ~Pool() {
     {
       std::lock_guard lock(shared.mutex);
@@ -88,7 +91,7 @@ void run_rows(std::size_t first, std::size_t rows, const PoolOptions& options,
   s.delivered = first;
   std::vector<PointOutcome> ready;
   {
-    Pool pool{s, {}};
+    Pool pool{s};
     for (std::size_t j = 0; j < jobs; ++j)
       pool.threads.emplace_back(work, std::ref(s), window, std::cref(evaluate));
     const auto beat = std::chrono::duration<double>(options.heartbeat_s);

@@ -74,6 +74,7 @@ struct AppendCell {
 const std::vector<std::string>& metric_columns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> names;
+    names.reserve(std::size(kColumns));
     for (const auto& [name, field] : kColumns) names.push_back(name);
     return names;
   }();

@@ -139,7 +139,9 @@ std::vector<char*> environment_for(const std::vector<std::string>& entries) {
       replaced = replaced || ours.substr(0, ours.find('=') + 1) == e.substr(0, e.find('=') + 1);
     if (!replaced) env.push_back(*entry);
   }
-  for (const std::string& e : entries) env.push_back(const_cast<char*>(e.c_str()));
+  // execve's type is char* const[]; it does not write the strings
+  for (const std::string& e : entries)
+    env.push_back(const_cast<char*>(e.c_str()));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   env.push_back(nullptr);
   return env;
 }

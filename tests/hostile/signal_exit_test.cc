@@ -164,11 +164,13 @@ TEST_F(SignalExit, SigintStopsARunAtTheNextTick) {
   expect_nothing_left(out);
 }
 
+// two cases of 4000 s at 1 kHz: about 8 s of work on a quiet machine, well past the stop
 TEST_F(SignalExit, SigtermStopsACheckWithNothingWritten) {
   const fs::path scenario = dir_ / "long.ini";
   std::ofstream(scenario) << "[scenario]\nrig = " << SLIDERLAB_SOURCE_DIR
-                          << "/models/thesis_rig.ini\nduration = 1000\n[case a]\n"
-                             "observer.k = 4\n[claim c]\nref = 4.1\nexpr = a.iae > 0\n"
+                          << "/models/thesis_rig.ini\nduration = 4000\n[case a]\n"
+                             "observer.k = 4\n[case b]\nobserver.k = 5\n[claim c]\n"
+                             "ref = 4.1\nexpr = a.iae > b.iae\n"
                              "expect = holds\n";
   const fs::path out = dir_ / "chk", json = dir_ / "check.json";
   const pid_t pid =
