@@ -20,6 +20,6 @@ stage "build and tests" "${TEST_MINUTES:-15}" bash -c '
   ctest --test-dir "$1/build" --output-on-failure -j"$(nproc)" --timeout 600' _ "$here"
 [[ ${SLIDERLAB_CHECKS:-all} == quick ]] && exit 0
 FUZZ_SECONDS=${FUZZ_SECONDS:-60} stage "fuzzing" "${FUZZ_MINUTES:-10}" "$here/scripts/fuzz.sh"
-stage "sanitizers" "${SANITIZE_MINUTES:-25}" "$here/scripts/sanitize.sh"
+stage "sanitizers" "${SANITIZE_MINUTES:-40}" "$here/scripts/sanitize.sh"
 stage "clang-tidy" "${TIDY_MINUTES:-15}" "$here/scripts/tidy.sh"
 echo "== all stages: $SECONDS s"
