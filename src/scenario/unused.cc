@@ -162,8 +162,8 @@ std::string why_unused(const Scenario& s, const std::string& key) {
   if (section == "observer") return observer_key_unused(s, name);
   if (section == "friction") return friction_key_unused(s, friction_sections().front(), name);
   if (section == "actuator" || section == "sensor") return servo_key_unused(s, key);
-  if (key == "benchmark.slip_speed" &&
-      !among(std::string(util::enum_name(s.benchmark.kind)), {"stick_slip", "breakaway"}))
+  if (key == "benchmark.slip_speed" && s.benchmark.kind != sim::BenchmarkKind::stick_slip &&
+      s.benchmark.kind != sim::BenchmarkKind::breakaway)
     return "benchmark.kind = " + std::string(util::enum_name(s.benchmark.kind)) + " finds no slips";
   if (among(section, {"spring", "anchor", "load", "load_friction"}))
     return compliance_key_unused(s, section, name);
