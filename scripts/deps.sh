@@ -14,7 +14,7 @@ packages=(
   # GNU time and hyperfine, for the bench scripts
   hyperfine time
   # the checks: libFuzzer targets and clang-tidy
-  clang libfuzzer-14-dev clang-tidy
+  clang libfuzzer-14-dev clang-tidy python3
 )
 missing=()
 for p in "${packages[@]}"; do

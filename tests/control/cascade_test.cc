@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include "control/smith_position.h"
+#include "control/smith_velocity.h"
 
 namespace sliderlab::control {
 namespace {
@@ -104,6 +108,77 @@ TEST(Cascade, RequiresAVelocityLoop) {
                        nullptr),
                std::invalid_argument);
 }
+
+// Anti-windup by conditioning (Hanus): after condition(actual) the cascade must be in the
+// state it would be in had its position reference been the one whose command is `actual`.
+// That reference is found here without the conditioning code: the command is affine in
+// r_p, so two replays of the unconditioned cascade from the start give it.
+namespace conditioning {
+
+constexpr double kMass = 5.0, kDt = 1e-3;  // kg, s
+constexpr int kDelayTicks = 200;             // 0.2 s
+constexpr int kTicks = 60;
+
+// thesis 4.3's ramp designs: C0v = (2s + 1)/s, C0p = (10s + 25)/s, T0v = (2s + 1)/(s + 1)^2
+Cascade ramp_cascade() {
+  const auto c0v = TransferFunction::from_descending({2.0, 1.0}, {1.0, 0.0});
+  const auto c0p = TransferFunction::from_descending({10.0, 25.0}, {1.0, 0.0});
+  const auto t0v = TransferFunction::from_descending({2.0, 1.0}, {1.0, 2.0, 1.0});
+  return Cascade(std::make_unique<SmithPositionController>(c0p, t0v, kDelayTicks, kDt),
+                 std::make_unique<SmithVelocityController>(c0v, kMass, kDelayTicks, kDt));
+}
+
+Measurement measured_at(int k) {
+  const double t = k * kDt;
+  return {.t = t, .p = 0.3 * std::sin(40 * t), .v = 0.2 * std::cos(70 * t), .r_p = 1.0};
+}
+
+// the commands of an unconditioned cascade given these position references, tick by tick
+std::vector<double> replay(const std::vector<double>& references) {
+  Cascade cascade = ramp_cascade();
+  std::vector<double> commands;
+  for (int k = 0; k < static_cast<int>(references.size()); ++k) {
+    Measurement m = measured_at(k);
+    m.r_p = references[static_cast<std::size_t>(k)];
+    commands.push_back(cascade.command(m));
+  }
+  return commands;
+}
+
+TEST(Cascade, ConditioningLeavesTheStateOfTheRealisableReference) {
+  Cascade conditioned = ramp_cascade();
+  std::vector<double> realisable, limited;
+  for (int k = 0; k < kTicks; ++k) {
+    const double asked = conditioned.command(measured_at(k));
+    // every third tick the actuator delivers only 30 % of the command
+    const double actual = k % 3 == 0 ? 0.3 * asked : asked;
+    if (actual != asked) conditioned.condition(actual);
+    limited.push_back(actual);
+    // the reference at tick k whose command is `actual`, after the realisable past
+    std::vector<double> probe = realisable;
+    probe.push_back(0.0);
+    const double at_zero = replay(probe).back();
+    probe.back() = 1.0;
+    const double slope = replay(probe).back() - at_zero;
+    ASSERT_GT(std::abs(slope), 1.0) << k;  // the command depends on r_p now: C0p biproper
+    realisable.push_back((actual - at_zero) / slope);
+  }
+  const std::vector<double> replayed = replay(realisable);
+  for (int k = 0; k < kTicks; ++k)
+    EXPECT_NEAR(replayed[static_cast<std::size_t>(k)], limited[static_cast<std::size_t>(k)],
+                1e-9 * std::max(1.0, std::abs(limited[static_cast<std::size_t>(k)])))
+        << k;
+  // the unlimited ticks ask the same as the replay: the conditioned state carries on
+  Cascade again = ramp_cascade();
+  for (int k = 0; k < kTicks; ++k) {
+    Measurement m = measured_at(k);
+    m.r_p = realisable[static_cast<std::size_t>(k)];
+    again.command(m);
+  }
+  EXPECT_NEAR(again.command(measured_at(kTicks)), conditioned.command(measured_at(kTicks)), 1e-9);
+}
+
+}  // namespace conditioning
 
 }  // namespace
 }  // namespace sliderlab::control
