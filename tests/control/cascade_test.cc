@@ -116,7 +116,7 @@ TEST(Cascade, RequiresAVelocityLoop) {
 namespace conditioning {
 
 constexpr double kMass = 5.0, kDt = 1e-3;  // kg, s
-constexpr int kDelayTicks = 200;             // 0.2 s
+constexpr int kDelayTicks = 200;           // 0.2 s
 constexpr int kTicks = 60;
 
 // thesis 4.3's ramp designs: C0v = (2s + 1)/s, C0p = (10s + 25)/s, T0v = (2s + 1)/(s + 1)^2
