@@ -17,6 +17,17 @@ endif()
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # clang-tidy (scripts/tidy.sh) reads it
 
+# lld links the hundred-odd test binaries (each with the whole library set, 70 MB under
+# ASan) in a third of ld.bfd's time; the linker does not change what the code computes
+option(SLIDERLAB_LLD "Link with lld where the compiler takes -fuse-ld=lld" ON)
+if(SLIDERLAB_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld sliderlab_have_lld)
+  if(sliderlab_have_lld)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 # ASan + UBSan over every target; a finding aborts (no recovery), so ctest sees it fail
 set(sliderlab_sanitizer_flags -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)

@@ -15,6 +15,8 @@ packages=(
   hyperfine time
   # the checks: libFuzzer targets and clang-tidy
   clang libfuzzer-14-dev clang-tidy python3
+  # the linker (CMakeLists.txt: SLIDERLAB_LLD)
+  lld
 )
 missing=()
 for p in "${packages[@]}"; do

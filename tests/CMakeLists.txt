@@ -23,8 +23,16 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 if(NOT TARGET sliderlab_render)
   list(FILTER test_sources EXCLUDE REGEX "/render/")
 endif()
+# The longest binaries start first (ctest runs the highest COST first): a fresh build folder
+# has no timing data of its own, and a long test started last would run alone at the end.
+set(long_running_tests hostile_catalogue_test measured_run_test check_command_test
+                       report_command_test render_entry_test signal_exit_test sweep_command_test)
 foreach(source ${test_sources})
   get_filename_component(stem ${source} NAME_WE)
+  set(test_cost 0)
+  if(stem IN_LIST long_running_tests)
+    set(test_cost 100)
+  endif()
   add_executable(${stem} ${source})
   target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
@@ -35,7 +43,8 @@ foreach(source ${test_sources})
     target_compile_definitions(${stem} PRIVATE SLIDERLAB_HAVE_RENDER=1)
   endif()
   add_dependencies(${stem} sliderlab)
-  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
+  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" COST
+                       ${test_cost})
 endforeach()
 
 # Sweeps and runs over many processes, for real: a local single-node Slurm cluster (root,
@@ -57,12 +66,13 @@ endforeach()
 add_test(NAME report_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.sh
                  $<TARGET_FILE:sliderlab> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/artifacts)
-set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 COST 100)
 
 # Every chapter-4 claim (scenarios/thesis [claim] sections: observer on against off, and the
 # rest), checked against the verdict this testbed expects; exit 4 names the claims that moved.
 add_test(NAME check_thesis_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/thesis -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_thesis_claims PROPERTIES COST 100)
 # and the studies beyond the thesis (a real servo's sensor)
 add_test(NAME check_study_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/studies -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
