@@ -53,8 +53,9 @@ run_target() {
   local target=$1 log=$build/$1.log
   mkdir -p "$build/corpus/$target"
   local status=0
-  # the outer timeout bounds the stage even if libFuzzer itself wedges
-  timeout --kill-after=30 $((seconds + 120)) "$build/tests/fuzz/$target" \
+  # the outer timeout bounds the stage even if libFuzzer itself wedges; --foreground keeps
+  # it in the caller's process group, so a stage limit stops it too
+  timeout --foreground --kill-after=30 $((seconds + 120)) "$build/tests/fuzz/$target" \
     -max_total_time="$seconds" -seed="$fuzz_seed" -rss_limit_mb="$rss_mb" -timeout="$timeout_s" \
     -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
     "$build/corpus/$target" "$seeds/$target" >"$log" 2>&1 || status=$?

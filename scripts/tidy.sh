@@ -12,6 +12,7 @@ build=${TIDY_BUILD_DIR:-$here/build}
 if [[ ! -f $build/compile_commands.json ]]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSLIDERLAB_WERROR=ON >/dev/null
 fi
-timeout --kill-after=30 "${TIDY_TIMEOUT:-1200}" \
+# --foreground keeps it in the caller's process group, so a stage limit stops it too
+timeout --foreground --kill-after=30 "${TIDY_TIMEOUT:-1200}" \
   python3 "$here/scripts/tidy_files.py" "$build" "$here" "$here/(src|render)/.*\\.cc$" \
   --jobs "${TIDY_JOBS:-$(nproc)}" --cache "${TIDY_CACHE-${XDG_CACHE_HOME:-$HOME/.cache}/sliderlab/tidy}"
