@@ -4,9 +4,14 @@
 #include <cctype>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include "check/claim.h"
+#include "check/sweep_summary.h"
+#include "sweep/grid.h"
 #include "sweep/point_measure.h"
+#include "sweep/point_runner.h"
+#include "sweep/sweep_error.h"
 #include "util/interrupt.h"
 
 namespace sliderlab::check {
@@ -36,6 +41,130 @@ std::vector<std::string> cases_named(const std::vector<std::string>& names) {
   cases.reserve(names.size());
   for (const std::string& name : names) cases.push_back(name.substr(0, name.find('.')));
   return cases;
+}
+
+// a claim name's first word: the case, import or sweep it reads
+std::string first_word(const std::string& name) {
+  return name.substr(0, name.find('.'));
+}
+
+// the cases --cases picks, each checked: unknown or given twice is bad input
+std::vector<scenario::Case> picked_cases(const scenario::CaseSet& set,
+                                         const std::vector<std::string>& names,
+                                         const std::string& source) {
+  std::vector<scenario::Case> picked;
+  for (const std::string& name : names) {
+    const std::string shown = name.size() > 40 ? name.substr(0, 40) + "..." : name;
+    const scenario::Case* c = set.find(name);
+    if (!c)
+      throw scenario::ScenarioError(source + ": --cases: unknown case '" + shown +
+                                    "' (cases: " + set.names() + ")");
+    if (std::any_of(picked.begin(), picked.end(),
+                    [&](const scenario::Case& p) { return p.name == name; }))
+      throw scenario::ScenarioError(source + ": --cases: '" + shown + "' is given twice");
+    picked.push_back(*c);
+  }
+  return picked;
+}
+
+// an [import NAME] section's file, its cases read
+struct ImportedFile {
+  std::string name;
+  fs::path path;
+  scenario::CaseSet set;
+  std::vector<std::string> case_names() const {
+    std::vector<std::string> names;
+    for (const scenario::Case& c : set.cases) names.push_back(c.name);
+    return names;
+  }
+};
+
+std::vector<ImportedFile> imported_files(const fs::path& scenario_file,
+                                         const std::vector<scenario::ImportSection>& imports) {
+  std::vector<ImportedFile> files;
+  for (const scenario::ImportSection& i : imports) {
+    const fs::path path = scenario_file.parent_path() / i.file;
+    try {
+      files.push_back({i.name, path, scenario::cases_of(path)});
+    } catch (const scenario::ScenarioError& e) {
+      throw scenario::ScenarioError(scenario_file.string() + ": import '" + i.name +
+                                    "': file: " + e.what());
+    }
+  }
+  return files;
+}
+
+// a [sweep NAME] section's grid parsed and bounded, each point's scenario loaded
+PreparedSweep prepare_sweep(const fs::path& scenario_file, const scenario::SweepSection& s,
+                            const scenario::LoadOptions& base) {
+  const std::string where = scenario_file.string() + ": sweep '" + s.name + "'";
+  PreparedSweep prepared{s, {}, {}, {}, {}};
+  std::vector<sweep::Axis> axes;
+  try {
+    if (s.grid.size() > 2)
+      throw sweep::SweepInputError("one or two axes, not " + std::to_string(s.grid.size()));
+    for (const std::string& word : s.grid) axes.push_back(sweep::parse_axis(word));
+    const sweep::Grid grid(axes, false);
+    if (grid.size() > kMaxCheckSweepPoints)
+      throw sweep::SweepInputError(std::to_string(grid.size()) +
+                                   " points; a [sweep] runs at most " +
+                                   std::to_string(kMaxCheckSweepPoints));
+    prepared.keys = grid.keys();
+    for (const sweep::Axis& a : grid.axes()) prepared.axis_lengths.push_back(a.values.size());
+    for (size_t i = 0; i < grid.size(); ++i) prepared.values.push_back(grid.point(i));
+  } catch (const sweep::SweepInputError& e) {
+    // the grid's words are the file's here, not the command line's
+    std::string why = e.what();
+    for (const char* prefix : {"command line: --grid: ", "command line: "})
+      if (why.rfind(prefix, 0) == 0) why.erase(0, std::string(prefix).size());
+    throw scenario::ScenarioError(where, "grid", why);
+  }
+  for (const auto& [key, value] : s.keys)
+    if (std::find(prepared.keys.begin(), prepared.keys.end(), key) != prepared.keys.end())
+      throw scenario::ScenarioError(where, key, "set and swept; drop one");
+  for (const std::vector<std::string>& point : prepared.values) {
+    scenario::LoadOptions load = base;
+    load.overrides = s.keys;
+    for (size_t a = 0; a < point.size(); ++a)
+      load.overrides.emplace_back(prepared.keys[a], point[a]);
+    load.overrides_source = where;
+    load.overrides_hint = "drop the key from the command line";
+    prepared.points.push_back(scenario::load(scenario_file, load));
+  }
+  return prepared;
+}
+
+// the points of a sweep on every core: each is computed from its index alone
+size_t sweep_jobs() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+SweepResult run_sweep(const PreparedSweep& s, const CheckOptions& options) {
+  SweepResult result{s.section.name, s.section.meaning, s.section.figure, s.keys, s.values, {}};
+  result.metrics.resize(s.points.size());
+  sweep::run_rows(
+      0, s.points.size(), {.jobs = sweep_jobs()},
+      [&](size_t row) {
+        result.metrics[row] = sweep::measure_point(s.points[row]);
+        return sweep::PointOutcome{};
+      },
+      [&](size_t, sweep::PointOutcome&&) {
+        if (options.point_done) options.point_done();
+      });
+  return result;
+}
+
+// SWEEP.METRIC.STAT for every metric and statistic
+std::map<std::string, double> sweep_values(const SweepResult& s,
+                                           const std::vector<size_t>& axis_lengths) {
+  std::map<std::string, std::vector<double>> per_metric;
+  for (const report::Metrics& m : s.metrics)
+    for (const auto& [metric, value] : metric_values(m)) per_metric[metric].push_back(value);
+  std::map<std::string, double> values;
+  for (const auto& [metric, points] : per_metric)
+    for (const auto& [stat, value] : sweep_stats(axis_lengths, points))
+      values[s.name + "." + metric + "." + stat] = value;
+  return values;
 }
 
 // "4_2_pp" before "4_10_fixed": runs of digits compare as numbers, so sections keep the
@@ -72,10 +201,16 @@ PreparedCheck prepare_check(const fs::path& scenario_file, const CheckOptions& o
   const std::string source = scenario_file.string();
   const scenario::ScenarioSections sections = scenario::split_sections(text, source);
   const scenario::CaseSet set = scenario::cases_of_text(text, source);
-  PreparedCheck prepared{scenario_file, {}, {}, sections.claims};
-  // every claim's names, checked against every case the file offers
-  std::vector<std::string> offered, named;
-  for (const scenario::Case& c : set.cases) offered.push_back(c.name);
+  const std::vector<scenario::Case> picked = picked_cases(set, options.cases, source);
+  const std::vector<ImportedFile> imports = imported_files(scenario_file, sections.imports);
+  ClaimScope scope;
+  for (const scenario::Case& c : set.cases) scope.cases.push_back(c.name);
+  for (const ImportedFile& i : imports) scope.imports[i.name] = i.case_names();
+  for (const scenario::SweepSection& s : sections.sweeps) scope.sweeps.push_back(s.name);
+  PreparedCheck prepared{scenario_file, {}, {}, {}, 0};
+  // every claim's names checked against what the file offers; with --cases, a claim
+  // naming a case left out is skipped
+  std::vector<std::vector<std::string>> names_of;
   for (const scenario::ClaimSection& claim : sections.claims) {
     const std::string where = source + ": claim '" + claim.name + "': expr";
     std::vector<std::string> names;
@@ -84,38 +219,72 @@ PreparedCheck prepare_check(const fs::path& scenario_file, const CheckOptions& o
     } catch (const std::invalid_argument& e) {
       throw scenario::ScenarioError(where + ": " + e.what());
     }
-    if (const auto unknown = unknown_name(names, offered))
+    if (const auto unknown = unknown_name(names, scope))
       throw scenario::ScenarioError(where + ": " + *unknown + " (cases: " + set.names() + ")");
-    for (const std::string& c : cases_named(names)) named.push_back(c);
+    const bool runs = std::all_of(names.begin(), names.end(), [&](const std::string& n) {
+      const std::string first = first_word(n);
+      const bool own =
+          std::find(scope.cases.begin(), scope.cases.end(), first) != scope.cases.end();
+      return !own || options.cases.empty() ||
+             std::any_of(picked.begin(), picked.end(),
+                         [&](const scenario::Case& c) { return c.name == first; });
+    });
+    if (!runs) {
+      ++prepared.skipped_claims;
+      continue;
+    }
+    prepared.claims.push_back(claim);
+    names_of.push_back(names);
   }
+  std::vector<std::string> named;  // first words, in first-use order
+  for (const auto& names : names_of)
+    for (const std::string& n : names) named.push_back(n.substr(0, n.rfind('.')));
   scenario::LoadOptions load;
   load.command_line = options.command_line;
-  for (const scenario::Case& c : cases_to_run(set, named)) {
-    prepared.scenarios.push_back(scenario::load(scenario_file, scenario::with_case(load, c)));
-    prepared.cases.push_back(c);
-  }
+  const std::vector<scenario::Case> own =
+      options.cases.empty() ? cases_to_run(set, cases_named(named)) : picked;
+  for (const scenario::Case& c : own)
+    prepared.cases.push_back(
+        {c.name, c, scenario::load(scenario_file, scenario::with_case(load, c))});
+  for (const ImportedFile& i : imports)
+    for (const scenario::Case& c : i.set.cases) {
+      const std::string label = i.name + "." + c.name;
+      if (std::find(named.begin(), named.end(), label) == named.end()) continue;
+      prepared.cases.push_back({label, c, scenario::load(i.path, scenario::with_case(load, c))});
+    }
+  for (const scenario::SweepSection& s : sections.sweeps)
+    if (std::any_of(named.begin(), named.end(),
+                    [&](const std::string& n) { return first_word(n) == s.name; }))
+      prepared.sweeps.push_back(prepare_sweep(scenario_file, s, load));
   // designs and friction laws are checked before anything runs
-  for (const scenario::Scenario& s : prepared.scenarios) scenario::build_simulation(s);
+  for (const PreparedCase& c : prepared.cases) scenario::build_simulation(c.scenario);
+  for (const PreparedSweep& s : prepared.sweeps)
+    for (const scenario::Scenario& point : s.points) scenario::build_simulation(point);
   return prepared;
 }
 
 ScenarioCheck run_check(const PreparedCheck& prepared, const CheckOptions& options) {
   ScenarioCheck result;
   result.path = prepared.path.string();
-  if (!prepared.scenarios.empty()) {
-    result.name = prepared.scenarios.front().name;
-    result.description = prepared.scenarios.front().description;
+  result.skipped_claims = prepared.skipped_claims;
+  if (!prepared.cases.empty()) {
+    result.name = prepared.cases.front().scenario.name;
+    result.description = prepared.cases.front().scenario.description;
   }
-  std::map<std::string, std::map<std::string, double>> values;
-  for (size_t i = 0; i < prepared.cases.size(); ++i) {
+  std::map<std::string, double> values;
+  for (const PreparedCase& c : prepared.cases) {
     util::throw_if_interrupted();
-    const scenario::Case& c = prepared.cases[i];
-    const scenario::Scenario& s = prepared.scenarios[i];
     const report::Metrics metrics =
-        options.run_case ? options.run_case(c.name, s) : sweep::measure_point(s);
-    result.case_names.push_back(c.name);
-    result.cases.push_back({c.name, c.meaning, c.figure, metrics});
-    values[c.name] = metric_values(metrics);
+        options.run_case ? options.run_case(c) : sweep::measure_point(c.scenario);
+    result.case_names.push_back(c.label);
+    result.cases.push_back({c.label, c.c.meaning, c.c.figure, metrics});
+    for (const auto& [metric, value] : metric_values(metrics))
+      values[c.label + "." + metric] = value;
+  }
+  for (const PreparedSweep& s : prepared.sweeps) {
+    result.sweeps.push_back(run_sweep(s, options));
+    for (const auto& [name, value] : sweep_values(result.sweeps.back(), s.axis_lengths))
+      values[name] = value;
   }
   for (const scenario::ClaimSection& claim : prepared.claims) {
     ClaimValue value;

@@ -1,15 +1,20 @@
 // A scenario's thesis claims, checked: its cases run, each claim evaluated on their metrics.
 //
-//   SCENARIO.ini → [cases (scenario/cases.h) loaded, claims (scenario/sections.h) compiled,
-//     every name checked] → PreparedCheck (bad input stops here, nothing has run)
-//     → [each case simulated: metrics only, or through a caller's runner that also writes]
-//     → [each claim evaluated (claim.h)] → ScenarioCheck
+//   SCENARIO.ini → [cases (scenario/cases.h) loaded, --cases picked, claims
+//     (scenario/sections.h) compiled, every name checked; the imported files' cases and
+//     the sweeps' points the claims name loaded] → PreparedCheck (bad input stops here,
+//     nothing has run)
+//     → [each case simulated: metrics only, or through a caller's runner that also writes
+//       or already has them; each sweep point measured] → [each claim evaluated (claim.h)]
+//     → ScenarioCheck
 //
 // A claim expected not to hold is evaluated all the same, so a change that makes it hold
-// is noticed as surely as one that breaks a claim that held. Nothing here prints: the
+// is noticed as surely as one that breaks a claim that held. With --cases a claim that
+// names a case left out is not evaluated (counted as skipped). Nothing here prints: the
 // check command and the HTML report present the result.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -23,6 +28,9 @@
 
 namespace sliderlab::check {
 
+// At most this many points per [sweep] section, so a check's time stays predictable.
+inline constexpr std::size_t kMaxCheckSweepPoints = 64;
+
 struct ClaimResult {
   std::string name, reference, text, expression;
   std::string reason;  // what is measured instead, for a claim expected not to hold
@@ -33,40 +41,70 @@ struct ClaimResult {
 };
 
 struct CaseResult {
-  std::string name, meaning, figure;
+  std::string name, meaning, figure;  // name: CASE, or IMPORT.CASE for an imported one
   report::Metrics metrics;
+};
+
+struct SweepResult {
+  std::string name, meaning, figure;
+  std::vector<std::string> keys;                 // the grid's keys
+  std::vector<std::vector<std::string>> values;  // each point's key values
+  std::vector<report::Metrics> metrics;          // each point's
 };
 
 struct ScenarioCheck {
   std::string path, name, description;
   std::vector<std::string> case_names;  // in the order they ran
   std::vector<CaseResult> cases;        // the same order
+  std::vector<SweepResult> sweeps;      // those the claims name, in file order
   std::vector<ClaimResult> claims;      // in file order
+  std::size_t skipped_claims = 0;       // naming a case --cases left out
   bool as_expected() const;             // every claim's observed verdict is the expected one
 };
 
-// Runs one case: the default measures it only (no trace); a caller may write its folder.
-using CaseRunner =
-    std::function<report::Metrics(const std::string& case_name, const scenario::Scenario&)>;
+// One case to run: its name in claims, the case (c.file: the file defining it) and its
+// scenario, loaded.
+struct PreparedCase {
+  std::string label;  // CASE, or IMPORT.CASE
+  scenario::Case c;
+  scenario::Scenario scenario;
+};
+
+// Runs one case: the default measures it only (no trace); a caller may write its folder,
+// or hand back metrics it has already.
+using CaseRunner = std::function<report::Metrics(const PreparedCase&)>;
 
 struct CheckOptions {
-  std::vector<std::string> command_line;  // --section.key=value for every case
+  std::vector<std::string> command_line;  // --section.key=value for every case and point
+  std::vector<std::string> cases;         // --cases: the file's cases to run; empty: all
   CaseRunner run_case;                    // empty: metrics only
+  std::function<void()> point_done;       // after each sweep point, e.g. progress
+};
+
+struct PreparedSweep {
+  scenario::SweepSection section;
+  std::vector<std::string> keys;
+  std::vector<std::size_t> axis_lengths;
+  std::vector<std::vector<std::string>> values;  // each point's key values
+  std::vector<scenario::Scenario> points;
 };
 
 // A scenario ready to run: every case loaded, every claim's names known.
 struct PreparedCheck {
   std::filesystem::path path;
-  std::vector<scenario::Case> cases;
-  std::vector<scenario::Scenario> scenarios;  // one per case
-  std::vector<scenario::ClaimSection> claims;
+  std::vector<PreparedCase> cases;  // the file's, then the imported ones its claims name
+  std::vector<PreparedSweep> sweeps;
+  std::vector<scenario::ClaimSection> claims;  // those to evaluate
+  std::size_t skipped_claims = 0;
 };
 
-// The cases run: the file's own, else the built-in defaults and any built-in a claim
-// names. Throws ScenarioError naming file, claim and name for an unknown case or metric.
+// The cases run: the file's own (or those --cases picks), else the built-in defaults and
+// any built-in a claim names, then each imported case a claim names. Throws ScenarioError
+// naming file, section and key for an unknown case, import, sweep, metric or statistic, an
+// import whose file cannot be loaded, a bad grid.
 PreparedCheck prepare_check(const std::filesystem::path& scenario_file,
                             const CheckOptions& options = {});
-// Runs the cases in order (polling for interrupts) and evaluates the claims.
+// Runs the cases and sweep points in order (polling for interrupts) and evaluates the claims.
 ScenarioCheck run_check(const PreparedCheck& prepared, const CheckOptions& options = {});
 
 inline ScenarioCheck check_scenario(const std::filesystem::path& scenario_file,

@@ -70,7 +70,12 @@ std::string claims_table(const std::vector<ScenarioCheck>& checks) {
   }
   size_t total = 0;
   const size_t ok = count_as_expected(checks, &total);
-  out += std::to_string(ok) + " of " + std::to_string(total) + " claims as expected\n";
+  size_t skipped = 0;
+  for (const ScenarioCheck& s : checks) skipped += s.skipped_claims;
+  out += std::to_string(ok) + " of " + std::to_string(total) + " claims as expected" +
+         (skipped ? ", " + std::to_string(skipped) + " skipped (naming a case --cases left out)"
+                  : "") +
+         "\n";
   return out;
 }
 
@@ -84,6 +89,16 @@ std::string claims_json(const std::vector<ScenarioCheck>& checks) {
            {"meaning", c.meaning},
            {"figure", c.figure},
            {"metrics", nlohmann::ordered_json::parse(report::metrics_json(c.metrics))}});
+    nlohmann::ordered_json sweeps = nlohmann::ordered_json::array();
+    for (const SweepResult& w : s.sweeps) {
+      nlohmann::ordered_json points = nlohmann::ordered_json::array();
+      for (size_t i = 0; i < w.values.size(); ++i)
+        points.push_back(
+            {{"values", w.values[i]},
+             {"metrics", nlohmann::ordered_json::parse(report::metrics_json(w.metrics[i]))}});
+      sweeps.push_back(
+          {{"name", w.name}, {"figure", w.figure}, {"keys", w.keys}, {"points", points}});
+    }
     nlohmann::ordered_json claims = nlohmann::ordered_json::array();
     for (const ClaimResult& c : s.claims)
       claims.push_back({{"name", c.name},
@@ -99,7 +114,9 @@ std::string claims_json(const std::vector<ScenarioCheck>& checks) {
                          {"name", s.name},
                          {"description", s.description},
                          {"cases", cases},
-                         {"claims", claims}});
+                         {"sweeps", sweeps},
+                         {"claims", claims},
+                         {"skipped_claims", s.skipped_claims}});
   }
   size_t total = 0;
   const size_t ok = count_as_expected(checks, &total);

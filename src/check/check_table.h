@@ -26,8 +26,9 @@ std::string margin_text(const std::optional<double>& margin);
 std::string claims_table(const std::vector<ScenarioCheck>& checks);
 
 // {"scenarios": [{path, name, description, cases: [{name, meaning, figure, metrics}],
-//   claims: [{name, reference, text, expression, reason, expected, observed, margin,
-//   as_expected}]}], "claims": N, "as_expected": N}
+//   sweeps: [{name, figure, keys, points: [{values, metrics}]}], claims: [{name, reference,
+//   text, expression, reason, expected, observed, margin, as_expected}], skipped_claims}],
+//   "claims": N, "as_expected": N}
 std::string claims_json(const std::vector<ScenarioCheck>& checks);
 
 // The README's table: | thesis | command | what you see | verdict |, one row per claim.

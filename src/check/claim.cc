@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "check/sweep_summary.h"
 #include "sweep/sweep_table.h"
 
 namespace sliderlab::check {
@@ -83,12 +84,63 @@ std::optional<Comparison> top_comparison(const std::string& e) {
   return Comparison{e.substr(0, *at), e.substr(*at + width), e[*at] == '<'};
 }
 
-// copies the cases' values into the parser's variables
-void bind(ClaimParser& p, const std::map<std::string, std::map<std::string, double>>& cases) {
+// copies the named values into the parser's variables
+void bind(ClaimParser& p, const std::map<std::string, double>& values) {
   for (auto& [name, value] : p.values) {
-    const size_t dot = name.find('.');
-    value = cases.at(name.substr(0, dot)).at(name.substr(dot + 1));
+    const auto found = values.find(name);
+    if (found == values.end()) throw std::invalid_argument("no value for '" + name + "'");
+    value = found->second;
   }
+}
+
+std::vector<std::string> words_of(const std::string& name) {
+  std::vector<std::string> words;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = name.find('.', start);
+    words.push_back(name.substr(start, dot - start));
+    if (dot == std::string::npos) return words;
+    start = dot + 1;
+  }
+}
+
+bool among(const std::vector<std::string>& list, const std::string& word) {
+  return std::find(list.begin(), list.end(), word) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string text;
+  for (const std::string& w : list) text += (text.empty() ? "" : ", ") + w;
+  return text;
+}
+
+// what is wrong with one name, or nothing
+std::optional<std::string> name_problem(const std::string& name, const ClaimScope& scope) {
+  const std::vector<std::string> w = words_of(name);
+  const std::string in = " in '" + name + "'";
+  const auto metric = [&](const std::string& m) -> std::optional<std::string> {
+    if (among(claim_metrics(), m)) return std::nullopt;
+    return "unknown metric '" + m + "'" + in;
+  };
+  const auto import = scope.imports.find(w.front());
+  const bool sweep = among(scope.sweeps, w.front());
+  if (w.size() == 2 && among(scope.cases, w[0])) return metric(w[1]);
+  if (w.size() == 3 && import != scope.imports.end()) {
+    if (!among(import->second, w[1]))
+      return "unknown case '" + w[1] + "' of import '" + w[0] + "'" + in +
+             " (cases: " + joined(import->second) + ")";
+    return metric(w[2]);
+  }
+  if (w.size() == 3 && sweep) {
+    if (const auto bad = metric(w[1])) return bad;
+    if (among(sweep_stat_names(), w[2])) return std::nullopt;
+    return "unknown statistic '" + w[2] + "'" + in + " (" + joined(sweep_stat_names()) + ")";
+  }
+  if (import != scope.imports.end()) return "'" + name + "' is not IMPORT.CASE.METRIC";
+  if (sweep) return "'" + name + "' is not SWEEP.METRIC.STAT";
+  if (w.size() == 2) return "unknown case '" + w[0] + "'" + in;
+  if (w.size() == 3) return "unknown import or sweep '" + w[0] + "'" + in;
+  return "'" + name + "' is not CASE.METRIC";
 }
 
 }  // namespace
@@ -125,40 +177,40 @@ std::vector<std::string> claim_names(const std::string& expression) {
 }
 
 std::optional<std::string> unknown_name(const std::vector<std::string>& names,
-                                        const std::vector<std::string>& cases) {
-  for (const std::string& name : names) {
-    const size_t dot = name.find('.');
-    if (dot == std::string::npos) return "'" + name + "' is not CASE.METRIC";
-    const std::string c = name.substr(0, dot), metric = name.substr(dot + 1);
-    if (std::find(cases.begin(), cases.end(), c) == cases.end())
-      return "unknown case '" + c + "' in '" + name + "'";
-    const auto& metrics = claim_metrics();
-    if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end())
-      return "unknown metric '" + metric + "' in '" + name + "'";
-  }
+                                        const ClaimScope& scope) {
+  for (const std::string& name : names)
+    if (auto problem = name_problem(name, scope)) return problem;
   return std::nullopt;
 }
 
 ClaimValue evaluate_claim(const std::string& expression,
-                          const std::map<std::string, std::map<std::string, double>>& cases) {
+                          const std::map<std::string, double>& values) {
   ClaimParser whole(expression);
-  std::vector<std::string> case_names;
-  case_names.reserve(cases.size());
-  for (const auto& [name, metrics] : cases) case_names.push_back(name);
-  if (const auto unknown = unknown_name(whole.order, case_names))
-    throw std::invalid_argument(*unknown);
-  bind(whole, cases);
+  bind(whole, values);
   ClaimValue value;
   value.holds = whole.eval() != 0;
   if (const auto comparison = top_comparison(expression)) {
     ClaimParser left(comparison->left), right(comparison->right);
-    bind(left, cases);
-    bind(right, cases);
+    bind(left, values);
+    bind(right, values);
     const double a = left.eval(), b = right.eval();
     const double margin = comparison->less ? b - a : a - b;
     if (std::isfinite(margin)) value.margin = margin;
   }
   return value;
+}
+
+ClaimValue evaluate_claim(const std::string& expression,
+                          const std::map<std::string, std::map<std::string, double>>& cases) {
+  ClaimScope scope;
+  std::map<std::string, double> values;
+  for (const auto& [name, metrics] : cases) {
+    scope.cases.push_back(name);
+    for (const auto& [metric, v] : metrics) values[name + "." + metric] = v;
+  }
+  if (const auto unknown = unknown_name(ClaimParser(expression).order, scope))
+    throw std::invalid_argument(*unknown);
+  return evaluate_claim(expression, values);
 }
 
 }  // namespace sliderlab::check

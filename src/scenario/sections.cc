@@ -39,7 +39,16 @@ std::string key_list(const std::vector<SectionKey>& keys) {
   return list;
 }
 
-enum class Kind { scenario, case_section, claim_section };
+enum class Kind { scenario, case_section, claim_section, import_section, sweep_section };
+
+// the section words and their kinds
+Kind kind_of(const std::string& word) {
+  if (word == "case") return Kind::case_section;
+  if (word == "claim") return Kind::claim_section;
+  if (word == "import") return Kind::import_section;
+  if (word == "sweep") return Kind::sweep_section;
+  return Kind::scenario;
+}
 
 // the section being read: its kind, where it is reported, the keys it was given
 struct Current {
@@ -80,6 +89,29 @@ void add_claim_key(ClaimSection& c, const std::string& key, const std::string& v
                         key_list(claim_section_keys()) + ")");
 }
 
+void add_import_key(ImportSection& i, const std::string& key, const std::string& value,
+                    const std::string& where) {
+  if (key != "file")
+    throw ScenarioError(where + ": unknown key '" + key + "' (an import holds file)");
+  if (value.empty()) throw ScenarioError(where, key, "empty: name a scenario file");
+  i.file = value;
+}
+
+void add_sweep_key(SweepSection& s, const std::string& key, const std::string& value,
+                   const std::string& where) {
+  if (key == "meaning")
+    s.meaning = value;
+  else if (key == "figure")
+    s.figure = value;
+  else if (key == "grid")
+    s.grid.push_back(value);
+  else if (is_scenario_key(key))
+    s.keys.emplace_back(key, value);
+  else
+    throw ScenarioError(where + ": " + unknown_key_message(key) + " (a sweep holds meaning, " +
+                        "figure, grid and scenario keys)");
+}
+
 // a claim is complete: it can be evaluated and says what to expect and why
 void finish_claim(const ClaimSection& c, const std::set<std::string>& seen,
                   const std::string& where) {
@@ -90,6 +122,42 @@ void finish_claim(const ClaimSection& c, const std::set<std::string>& seen,
                         "missing: a claim expected not to hold says what is measured instead");
 }
 
+// the kind of section ("case", "import", "sweep") that already holds the name, or ""
+std::string holder_of(const ScenarioSections& out, const std::string& name) {
+  const auto same = [&](const auto& s) { return s.name == name; };
+  if (std::any_of(out.cases.begin(), out.cases.end(), same)) return "case";
+  if (std::any_of(out.imports.begin(), out.imports.end(), same)) return "import";
+  if (std::any_of(out.sweeps.begin(), out.sweeps.end(), same)) return "sweep";
+  return "";
+}
+
+// a `[WORD NAME]` header: the name checked, the section started
+void open_section(ScenarioSections& out, const std::string& word, const std::string& title,
+                  Current& current, const std::string& source, int number) {
+  const std::string name = trimmed_line(title.substr(word.size()));
+  current.label = word + " '" + name + "'";
+  if (!is_name(name))
+    throw ScenarioError(source + ":" + std::to_string(number) + ": " + current.label + ": a " +
+                        word + " name is a word of letters, digits and '_'");
+  const auto same = [&](const auto& s) { return s.name == name; };
+  const std::string holder =
+      current.kind == Kind::claim_section
+          ? (std::any_of(out.claims.begin(), out.claims.end(), same) ? word : "")
+          : holder_of(out, name);
+  if (holder == word) throw ScenarioError(source + ": " + current.label + ": defined twice");
+  if (!holder.empty())
+    throw ScenarioError(source + ": " + current.label + ": a " + holder +
+                        " has that name (cases, imports and sweeps share their names)");
+  if (current.kind == Kind::case_section)
+    out.cases.push_back({name, {}, {}, {}});
+  else if (current.kind == Kind::claim_section)
+    out.claims.push_back({name, {}, {}, {}, true, {}});
+  else if (current.kind == Kind::import_section)
+    out.imports.push_back({name, {}});
+  else
+    out.sweeps.push_back({name, {}, {}, {}, {}});
+}
+
 }  // namespace
 
 const std::vector<SectionKey>& case_section_keys() {
@@ -97,6 +165,23 @@ const std::vector<SectionKey>& case_section_keys() {
       {"meaning", "one line: what the case is"},
       {"figure", "the thesis figure the case reproduces"},
       {"SECTION.KEY", "any scenario key, set over the scenario for this case"},
+  };
+  return keys;
+}
+
+const std::vector<SectionKey>& import_section_keys() {
+  static const std::vector<SectionKey> keys = {
+      {"file", "another scenario file (relative to this one): claims read NAME.CASE.METRIC"},
+  };
+  return keys;
+}
+
+const std::vector<SectionKey>& sweep_section_keys() {
+  static const std::vector<SectionKey> keys = {
+      {"meaning", "one line: what the sweep is"},
+      {"figure", "the thesis figure the sweep reproduces"},
+      {"grid", "an axis as `sweep --grid` takes it, once or twice: observer.k=1:20:5"},
+      {"SECTION.KEY", "any scenario key, set under every point"},
   };
   return keys;
 }
@@ -119,8 +204,12 @@ ScenarioSections split_sections(const std::string& text, const std::string& sour
   std::string line;
   int number = 0;
   const auto close = [&] {
-    if (current.kind == Kind::claim_section)
-      finish_claim(out.claims.back(), current.seen, source + ": " + current.label);
+    const std::string where = source + ": " + current.label;
+    if (current.kind == Kind::claim_section) finish_claim(out.claims.back(), current.seen, where);
+    if (current.kind == Kind::import_section && out.imports.back().file.empty())
+      throw ScenarioError(where, "file", "missing");
+    if (current.kind == Kind::sweep_section && out.sweeps.back().grid.empty())
+      throw ScenarioError(where, "grid", "missing");
   };
   while (std::getline(lines, line)) {
     ++number;
@@ -131,22 +220,8 @@ ScenarioSections split_sections(const std::string& text, const std::string& sour
     if (header) {
       close();
       current = Current{};
-      if (word == "case" || word == "claim") {
-        const std::string name = trimmed_line(title.substr(word.size()));
-        current.kind = word == "case" ? Kind::case_section : Kind::claim_section;
-        current.label = word + " '" + name + "'";
-        if (!is_name(name))
-          throw ScenarioError(source + ":" + std::to_string(number) + ": " + current.label +
-                              ": a " + word + " name is a word of letters, digits and '_'");
-        const auto same = [&](const auto& s) { return s.name == name; };
-        if (word == "case" ? std::any_of(out.cases.begin(), out.cases.end(), same)
-                           : std::any_of(out.claims.begin(), out.claims.end(), same))
-          throw ScenarioError(source + ": " + current.label + ": defined twice");
-        if (word == "case")
-          out.cases.push_back({name, {}, {}, {}});
-        else
-          out.claims.push_back({name, {}, {}, {}, true, {}});
-      }
+      current.kind = kind_of(word);
+      if (current.kind != Kind::scenario) open_section(out, word, title, current, source, number);
     }
     if (current.kind == Kind::scenario) {
       out.scenario_text += line + "\n";
@@ -161,11 +236,17 @@ ScenarioSections split_sections(const std::string& text, const std::string& sour
                           ": expected key = value, not '" + content + "'");
     const std::string key = trimmed_line(content.substr(0, equals));
     const std::string value = trimmed_line(content.substr(equals + 1));
-    if (!current.seen.insert(key).second) throw ScenarioError(where, key, "given more than once");
+    const bool repeatable = current.kind == Kind::sweep_section && key == "grid";
+    if (!current.seen.insert(key).second && !repeatable)
+      throw ScenarioError(where, key, "given more than once");
     if (current.kind == Kind::case_section)
       add_case_key(out.cases.back(), key, value, where);
-    else
+    else if (current.kind == Kind::claim_section)
       add_claim_key(out.claims.back(), key, value, where);
+    else if (current.kind == Kind::import_section)
+      add_import_key(out.imports.back(), key, value, where);
+    else
+      add_sweep_key(out.sweeps.back(), key, value, where);
   }
   close();
   return out;

@@ -100,5 +100,29 @@ TEST(Claim, MetricValuesAreTheRunsOwnNumbersAndFlags) {
   EXPECT_EQ(check::metric_value(m, "iae"), 1.25);
 }
 
+TEST(Claim, ImportAndSweepNamesAreCheckedAgainstTheScope) {
+  check::ClaimScope scope;
+  scope.cases = {"a"};
+  scope.imports["step"] = {"plain", "compensated"};
+  scope.sweeps = {"k_mu"};
+  EXPECT_FALSE(check::unknown_name({"a.iae", "step.plain.iae", "k_mu.iae.max"}, scope));
+  EXPECT_EQ(check::unknown_name({"step.plan.iae"}, scope),
+            "unknown case 'plan' of import 'step' in 'step.plan.iae' (cases: plain, compensated)");
+  EXPECT_EQ(check::unknown_name({"step.plain.iea"}, scope),
+            "unknown metric 'iea' in 'step.plain.iea'");
+  EXPECT_EQ(check::unknown_name({"k_mu.iea.max"}, scope), "unknown metric 'iea' in 'k_mu.iea.max'");
+  EXPECT_EQ(check::unknown_name({"step.iae"}, scope), "'step.iae' is not IMPORT.CASE.METRIC");
+  EXPECT_EQ(check::unknown_name({"k_mu.iae"}, scope), "'k_mu.iae' is not SWEEP.METRIC.STAT");
+  EXPECT_EQ(check::unknown_name({"z.plain.iae"}, scope),
+            "unknown import or sweep 'z' in 'z.plain.iae'");
+  EXPECT_EQ(check::unknown_name({"a.b.iae"}, scope), "unknown import or sweep 'a' in 'a.b.iae'");
+  // the values are read by full name; one without a value is refused
+  const std::map<std::string, double> values = {{"step.plain.iae", 3}, {"k_mu.iae.max", 5}};
+  const check::ClaimValue v = check::evaluate_claim("k_mu.iae.max > step.plain.iae", values);
+  EXPECT_TRUE(v.holds);
+  EXPECT_DOUBLE_EQ(*v.margin, 2.0);
+  EXPECT_THROW(check::evaluate_claim("k_mu.iae.min > 1", values), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sliderlab

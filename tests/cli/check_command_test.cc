@@ -80,6 +80,43 @@ TEST_F(CheckCommand, OutKeepsEachCasesTraceAndMetrics) {
   }
 }
 
+TEST_F(CheckCommand, CasesAndScenarioKeysApplyToEveryFile) {
+  const fs::path a = write("a.ini", kScenario + claim("holds"));
+  const fs::path b = write("b.ini", kScenario + "[case spare]\nobserver.k = 2\n");
+  const fs::path json = dir_ / "check.json";
+  const auto r = sliderlab("check '" + a.string() + "' '" + b.string() +
+                           "' --cases on -q --scenario.duration=2 --json '" + json.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(testing::slurp(json));
+  ASSERT_EQ(doc["scenarios"].size(), 2u);
+  for (const auto& s : doc["scenarios"]) {
+    ASSERT_EQ(s["cases"].size(), 1u);
+    EXPECT_EQ(s["cases"][0]["name"], "on");
+  }
+  EXPECT_EQ(doc["claims"], 0);  // `better` names `off`, left out
+  EXPECT_EQ(doc["scenarios"][0]["skipped_claims"], 1);
+  // the key reached the run: 2 s of the same case, measured by compare on its own
+  const auto one = sliderlab("compare '" + a.string() + "' --cases on -q --no-plot --out '" +
+                             (dir_ / "c").string() + "' --scenario.duration=2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const nlohmann::json metrics = nlohmann::json::parse(testing::slurp(dir_ / "c/on/metrics.json"));
+  EXPECT_EQ(doc["scenarios"][0]["cases"][0]["metrics"]["iae"], metrics["iae"]);
+}
+
+TEST_F(CheckCommand, AnUnknownCaseIsOneLineNamingTheFileAndTheCase) {
+  const fs::path a = write("a.ini", kScenario);
+  const fs::path b = write("b.ini", "[scenario]\nname = other\nrig = " + SLIDERLAB_SOURCE_DIR +
+                                        "/models/thesis_rig.ini\nduration = 1\n"
+                                        "[case lone]\nobserver.enabled = true\n");
+  const fs::path out = dir_ / "o";
+  const auto r = sliderlab("check '" + a.string() + "' '" + b.string() + "' --cases on --out '" +
+                           out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "sliderlab check: " + b.string() + ": --cases: unknown case 'on' (cases: lone)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // the README's table between its markers is `sliderlab check scenarios/thesis --markdown`
 TEST_F(CheckCommand, TheReadmeTableIsTheGeneratedOne) {
   const std::string readme = testing::slurp(SLIDERLAB_SOURCE_DIR + "/README.md");

@@ -114,5 +114,44 @@ TEST(Sections, MalformedSectionsAreOneLineErrorsNamingFileSectionAndKey) {
             "measured instead");
 }
 
+TEST(Sections, ImportsAndSweepsAreReadWithTheirKeys) {
+  const scenario::ScenarioSections s = scenario::split_sections(
+      "[scenario]\nname = x\n[import other]\nfile = ../b/other.ini\n"
+      "[sweep k_mu]\nmeaning = m\nfigure = Fig. 4.12\ngrid = observer.k=1,2\n"
+      "grid = observer.mu=1:2:3\nobserver.enabled = true\n",
+      "f.ini");
+  ASSERT_EQ(s.imports.size(), 1u);
+  EXPECT_EQ(s.imports[0].name, "other");
+  EXPECT_EQ(s.imports[0].file, "../b/other.ini");
+  ASSERT_EQ(s.sweeps.size(), 1u);
+  EXPECT_EQ(s.sweeps[0].figure, "Fig. 4.12");
+  EXPECT_EQ(s.sweeps[0].grid, (std::vector<std::string>{"observer.k=1,2", "observer.mu=1:2:3"}));
+  using Keys = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(s.sweeps[0].keys, (Keys{{"observer.enabled", "true"}}));
+  // the scenario sees none of their lines
+  EXPECT_EQ(s.scenario_text, "[scenario]\nname = x\n" + std::string(8, '\n'));
+}
+
+TEST(Sections, MalformedImportsAndSweepsAreOneLineErrors) {
+  EXPECT_EQ(error_of("[import a]\n"), "f.ini: import 'a': file: missing");
+  EXPECT_EQ(error_of("[import a]\nfile = x.ini\nfile = y.ini\n"),
+            "f.ini: import 'a': file: given more than once");
+  EXPECT_EQ(error_of("[import a]\npath = x.ini\n"),
+            "f.ini: import 'a': unknown key 'path' (an import holds file)");
+  EXPECT_EQ(error_of("[sweep s]\nmeaning = m\n"), "f.ini: sweep 's': grid: missing");
+  EXPECT_EQ(error_of("[sweep s]\ngrid = observer.k=1\nfigure = a\nfigure = b\n"),
+            "f.ini: sweep 's': figure: given more than once");
+  EXPECT_EQ(error_of("[sweep s]\ngrid = observer.k=1\ngird = x\n")
+                .rfind("f.ini: sweep 's': unknown key 'gird'", 0),
+            0u);
+  // cases, imports and sweeps share their names: a claim's first word picks one
+  EXPECT_EQ(error_of("[case a]\n[sweep a]\ngrid = observer.k=1\n"),
+            "f.ini: sweep 'a': a case has that name (cases, imports and sweeps share their names)");
+  EXPECT_EQ(error_of("[import a]\nfile = x.ini\n[import a]\nfile = x.ini\n"),
+            "f.ini: import 'a': defined twice");
+  EXPECT_EQ(error_of("[sweep]\n"),
+            "f.ini:1: sweep '': a sweep name is a word of letters, digits and '_'");
+}
+
 }  // namespace
 }  // namespace sliderlab
