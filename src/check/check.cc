@@ -245,12 +245,13 @@ PreparedCheck prepare_check(const fs::path& scenario_file, const CheckOptions& o
       options.cases.empty() ? cases_to_run(set, cases_named(named)) : picked;
   for (const scenario::Case& c : own)
     prepared.cases.push_back(
-        {c.name, c, scenario::load(scenario_file, scenario::with_case(load, c))});
+        {c.name, c, scenario::load(scenario_file, scenario::with_case(load, c)), scenario_file});
   for (const ImportedFile& i : imports)
     for (const scenario::Case& c : i.set.cases) {
       const std::string label = i.name + "." + c.name;
       if (std::find(named.begin(), named.end(), label) == named.end()) continue;
-      prepared.cases.push_back({label, c, scenario::load(i.path, scenario::with_case(load, c))});
+      prepared.cases.push_back(
+          {label, c, scenario::load(i.path, scenario::with_case(load, c)), i.path});
     }
   for (const scenario::SweepSection& s : sections.sweeps)
     if (std::any_of(named.begin(), named.end(),

@@ -68,6 +68,7 @@ struct PreparedCase {
   std::string label;  // CASE, or IMPORT.CASE
   scenario::Case c;
   scenario::Scenario scenario;
+  std::filesystem::path file;  // the scenario file it is loaded from
 };
 
 // Runs one case: the default measures it only (no trace); a caller may write its folder,

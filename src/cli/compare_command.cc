@@ -80,6 +80,11 @@ void plot_comparison(const std::vector<Run>& runs,
 }  // namespace
 
 int compare_main(const std::vector<std::string>& args) {
+  std::vector<ComparedCase> measured;
+  return compare_cases(args, measured);
+}
+
+int compare_cases(const std::vector<std::string>& args, std::vector<ComparedCase>& measured) {
   std::optional<ParsedRuns> parsed = parse_runs(kCompare, compare_options(), args);
   if (!parsed) return kExitOk;
   RunsOptions& options = parsed->options;
@@ -118,6 +123,7 @@ int compare_main(const std::vector<std::string>& args) {
   if (!options.quiet) std::cout << "\n" << markdown;
   render_runs(runs, options);
   folder.commit();
+  for (const Run& run : runs) measured.push_back({run.name, run.metrics});
   return exit_code(runs);
 }
 

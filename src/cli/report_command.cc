@@ -11,6 +11,7 @@
 #include "cli/report_sweeps.h"
 #include "scenario/load.h"
 #include "sweep/manifest.h"
+#include "sweep/point_measure.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -45,9 +46,36 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j || (a.size() - i == b.size() - j && a < b);
 }
 
-std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment) {
-  // the cases run again, metrics only: a few seconds for the whole thesis
-  const check::ScenarioCheck checked = check::run_check(experiment.claims);
+namespace {
+
+fs::path canonical_or_given(const fs::path& file) {
+  std::error_code error;
+  const fs::path canonical = fs::weakly_canonical(file, error);
+  return error ? file : canonical;
+}
+
+}  // namespace
+
+void ComparedMetrics::add(const fs::path& scenario_file, const std::vector<ComparedCase>& cases) {
+  const fs::path key = canonical_or_given(scenario_file);
+  for (const ComparedCase& c : cases) by_case_[{key, c.name}] = c.metrics;
+}
+
+report::Metrics ComparedMetrics::operator()(const check::PreparedCase& c) const {
+  const auto found = by_case_.find({canonical_or_given(c.file), c.c.name});
+  if (found != by_case_.end()) {
+    ++reused_;
+    return found->second;
+  }
+  ++measured_;
+  return sweep::measure_point(c.scenario);
+}
+
+std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment,
+                                                const check::CaseRunner& run_case) {
+  check::CheckOptions options;
+  options.run_case = run_case;
+  const check::ScenarioCheck checked = check::run_check(experiment.claims, options);
   std::vector<report::ClaimRow> rows;
   rows.reserve(checked.claims.size());
   for (const check::ClaimResult& c : checked.claims)
@@ -97,6 +125,7 @@ std::optional<ReportOptions> parse(const std::vector<std::string>& args) {
   o.dir = line.files.front();
   if (line.options.count("out")) o.out = line.options["out"].as<std::string>();
   o.quiet = line.options["quiet"].as<bool>();
+  o.run.quiet = o.quiet;
   o.run.render = line.options["render"].as<bool>();
 #ifndef SLIDERLAB_HAVE_RENDER
   if (o.run.render) throw UsageError("command line: --render: built without rendering");
@@ -157,10 +186,13 @@ int report_main(const std::vector<std::string>& args) {
                   ", " + std::to_string(experiments.size()) + " experiments" +
                   (options->run.render ? ", with videos" : "");
   util::Progress progress("report", experiments.size(), "experiments", {.quiet = options->quiet});
+  ComparedMetrics compared;
   for (const ReportExperiment& e : experiments) {
     util::throw_if_interrupted();
-    page.sections.push_back(report_experiment(e, out, options->run));
-    page.sections.back().claims = experiment_claims(e);
+    std::vector<ComparedCase> measured;
+    page.sections.push_back(report_experiment(e, out, options->run, measured));
+    compared.add(e.file, measured);
+    page.sections.back().claims = experiment_claims(e, std::cref(compared));
     progress.advance();
   }
   progress.finish();

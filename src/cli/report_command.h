@@ -11,9 +11,15 @@
 // sweeps file, a bad option): one line, exit 2, nothing written.
 #pragma once
 
+#include <cstddef>
+#include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "check/check.h"
+#include "cli/compare_command.h"
 #include "report/html_page.h"
 
 namespace sliderlab::cli {
@@ -25,8 +31,25 @@ struct ReportExperiment;
 int report_main(const std::vector<std::string>& args);
 
 // The experiment's [claim] sections as check/check.h evaluates them, one row each; none
-// (the page says "no claims encoded") for a file without claims.
-std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment);
+// (the page says "no claims encoded") for a file without claims. run_case gives each
+// case's metrics (default: measured again).
+std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment,
+                                                const check::CaseRunner& run_case = {});
+
+// The metrics compare measured for the cases of the experiments reported so far, by
+// scenario file and case; a case not among them (a built-in only a claim names, a case
+// of an experiment not yet reported) is measured on its own.
+class ComparedMetrics {
+ public:
+  void add(const std::filesystem::path& scenario_file, const std::vector<ComparedCase>& cases);
+  report::Metrics operator()(const check::PreparedCase& c) const;
+  std::size_t reused() const { return reused_; }
+  std::size_t measured() const { return measured_; }
+
+ private:
+  std::map<std::pair<std::filesystem::path, std::string>, report::Metrics> by_case_;
+  mutable std::size_t reused_ = 0, measured_ = 0;
+};
 
 // "4_2_pp.ini" before "4_10_fixed.ini": runs of digits compare as numbers.
 bool natural_less(const std::string& a, const std::string& b);

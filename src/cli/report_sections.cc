@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -76,19 +78,34 @@ std::string readable(const std::string& cell) {
   return buffer;
 }
 
-// what a command prints, kept for the page instead of the terminal
-class CapturedStdout {
+// what a command prints, kept for the page (stdout) or for the report to pass on (stderr)
+class CapturedStream {
  public:
-  CapturedStdout() : old_(std::cout.rdbuf(buffer_.rdbuf())) {}
-  ~CapturedStdout() { std::cout.rdbuf(old_); }
-  CapturedStdout(const CapturedStdout&) = delete;
-  CapturedStdout& operator=(const CapturedStdout&) = delete;
+  explicit CapturedStream(std::ostream& stream)
+      : stream_(stream), old_(stream.rdbuf(buffer_.rdbuf())) {}
+  ~CapturedStream() { stream_.rdbuf(old_); }
+  CapturedStream(const CapturedStream&) = delete;
+  CapturedStream& operator=(const CapturedStream&) = delete;
   std::string text() const { return buffer_.str(); }
 
  private:
   std::ostringstream buffer_;
+  std::ostream& stream_;
   std::streambuf* old_;
 };
+
+// each line once: compare, sweep and analyze warn of the same unused key
+std::string distinct_lines(const std::string& text) {
+  std::istringstream lines(text);
+  std::vector<std::string> seen;
+  std::string line, out;
+  while (std::getline(lines, line))
+    if (std::find(seen.begin(), seen.end(), line) == seen.end()) {
+      seen.push_back(line);
+      out += line + "\n";
+    }
+  return out;
+}
 
 // a link to out/relative when the file is there (a figure needs gnuplot on PATH)
 void add_if_written(std::vector<report::Link>& links, const fs::path& out,
@@ -139,7 +156,7 @@ void run_analysis(const ReportExperiment& e, const fs::path& out, report::Sectio
   const std::string folder = e.stem + "/analysis";
   std::string printed;
   {
-    CapturedStdout captured;
+    CapturedStream captured(std::cout);
     analyze_main({e.file.string(), "--out", (out / folder).string()});
     printed = captured.text();
   }
@@ -210,8 +227,11 @@ report::Table metrics_table(const std::string& comparison_csv) {
   return table;
 }
 
-report::Section report_experiment(const ReportExperiment& e, const fs::path& out,
-                                  const ReportRunOptions& options) {
+namespace {
+
+report::Section run_experiment(const ReportExperiment& e, const fs::path& out,
+                               const ReportRunOptions& options,
+                               std::vector<ComparedCase>& measured) {
   const ScenarioHead head = scenario_head(read_text(e.file));
   report::Section section;
   section.id = e.stem;
@@ -223,8 +243,9 @@ report::Section report_experiment(const ReportExperiment& e, const fs::path& out
   // the traces kept at about 100 rows a second: enough for a 30 fps video, a tenth of the
   // disk at dt = 1 ms; metrics and figures still use every tick
   const long every = std::max(1L, std::lround(0.01 / e.scenario.dt));
-  compare_main({e.file.string(), "--out", (out / compare).string(), "-q", "--trace-every",
-                std::to_string(every)});
+  compare_cases({e.file.string(), "--out", (out / compare).string(), "-q", "--trace-every",
+                 std::to_string(every)},
+                measured);
   section.metrics = metrics_table(read_text(out / compare / "comparison.csv"));
   add_if_written(section.panels, out, compare + "/comparison.png",
                  "position against its reference, velocity, force, and actual (solid) against "
@@ -237,6 +258,32 @@ report::Section report_experiment(const ReportExperiment& e, const fs::path& out
   util::throw_if_interrupted();
   render_video(e, out, options, section);
   return section;
+}
+
+}  // namespace
+
+report::Section report_experiment(const ReportExperiment& e, const fs::path& out,
+                                  const ReportRunOptions& options,
+                                  std::vector<ComparedCase>& measured) {
+  // the commands' warnings are the report's to print (none with -q), each once; what a
+  // sweep says when stopped (how to resume it) is dropped: a report starts afresh
+  std::string said;
+  std::exception_ptr failure;
+  std::optional<report::Section> section;
+  {
+    const CapturedStream captured(std::cerr);
+    try {
+      section = run_experiment(e, out, options, measured);
+    } catch (const util::Interrupted&) {
+      throw;
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    said = captured.text();
+  }
+  if (!options.quiet) std::cerr << distinct_lines(said);
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*section);
 }
 
 }  // namespace sliderlab::cli

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "check/check.h"
+#include "cli/compare_command.h"
 #include "cli/report_sweeps.h"
 #include "report/html_page.h"
 #include "report/trace.h"
@@ -42,15 +43,17 @@ ScenarioHead scenario_head(const std::string& file_text);
 
 struct ReportRunOptions {
   bool render = false;
+  bool quiet = false;      // the commands' warnings (unused keys) are not printed
   int video_width = 640;   // px
   int video_height = 360;  // px
 };
 
-// Runs the experiment's commands under out/<stem>/ and returns its section. Throws what
-// the commands throw (bad input, failure, util::Interrupted).
+// Runs the experiment's commands under out/<stem>/ and returns its section; measured gets
+// the metrics of each case compare ran. Throws what the commands throw (bad input,
+// failure, util::Interrupted).
 report::Section report_experiment(const ReportExperiment& experiment,
-                                  const std::filesystem::path& out,
-                                  const ReportRunOptions& options);
+                                  const std::filesystem::path& out, const ReportRunOptions& options,
+                                  std::vector<ComparedCase>& measured);
 
 // comparison.csv as a table with fewer columns and readable numbers
 report::Table metrics_table(const std::string& comparison_csv);

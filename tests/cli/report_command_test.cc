@@ -11,8 +11,12 @@
 #include "check/check.h"
 #include "cli/cli_support.h"
 #include "cli/command_line.h"
+#include "cli/compare_command.h"
+#include "cli/report_sections.h"
 #include "report/html_page.h"
 #include "report/plot.h"
+#include "scenario/load.h"
+#include "sweep/point_measure.h"
 
 namespace sliderlab::cli {
 namespace {
@@ -90,6 +94,54 @@ TEST_F(ReportCommand, EveryLinkIsAWrittenFileOrASection) {
   EXPECT_EQ(html.find("<video"), std::string::npos);  // no --render
 }
 
+// each case runs once: the claims read the metrics compare measured, the same numbers a
+// check measuring every case on its own finds, and an imported case is read from the
+// experiment that ran it
+TEST_F(ReportCommand, ClaimsReadTheMetricsCompareMeasured) {
+  const fs::path folder = dir_ / "thesis";
+  fs::create_directories(folder);
+  for (const char* stem : {"4_5_step_disturbance", "4_8_sine_disturbance"}) {
+    std::string text =
+        slurp(fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis" / (std::string(stem) + ".ini"));
+    text = std::regex_replace(text, std::regex("rig = \\.\\./\\.\\./models"),
+                              "rig = " + SLIDERLAB_SOURCE_DIR + "/models");
+    text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 4");
+    std::ofstream(folder / (std::string(stem) + ".ini")) << text;
+  }
+  ComparedMetrics compared;
+  size_t compare_cases_run = 0;
+  for (const char* stem : {"4_5_step_disturbance", "4_8_sine_disturbance"}) {
+    const fs::path file = folder / (std::string(stem) + ".ini");
+    std::vector<ComparedCase> measured;
+    compare_cases(
+        {file.string(), "--out", (dir_ / stem).string(), "-q", "--no-plot", "--trace-every", "10"},
+        measured);
+    compare_cases_run += measured.size();
+    // compare's metrics, on every tick whatever --trace-every keeps, are a lone run's
+    const scenario::CaseSet set = scenario::cases_of(file);
+    for (const ComparedCase& c : measured)
+      EXPECT_EQ(report::metrics_json(c.metrics),
+                report::metrics_json(sweep::measure_point(
+                    scenario::load(file, scenario::with_case({}, *set.find(c.name))))))
+          << stem << "/" << c.name;
+    compared.add(file, measured);
+  }
+  const fs::path sine = folder / "4_8_sine_disturbance.ini";
+  const ReportExperiment e{
+      sine, "4_8_sine_disturbance", scenario::load(sine), {}, check::prepare_check(sine)};
+  const std::vector<report::ClaimRow> rows = experiment_claims(e, std::cref(compared));
+  EXPECT_EQ(compared.measured(), 0u);  // nothing ran twice, the imported case neither
+  EXPECT_EQ(compared.reused(), e.claims.cases.size());
+  EXPECT_GT(e.claims.cases.size(), 5u);  // 4.8's five and 4.5's uncompensated
+  const check::ScenarioCheck alone = check::check_scenario(sine);
+  ASSERT_EQ(rows.size(), alone.claims.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].observed_holds, alone.claims[i].observed_holds) << rows[i].claim;
+    EXPECT_EQ(rows[i].margin, alone.claims[i].margin) << rows[i].claim;
+  }
+  EXPECT_GT(compare_cases_run, 0u);
+}
+
 TEST_F(ReportCommand, SameInputSameBytes) {
   const fs::path folder = scenarios(kSweeps);
   ASSERT_EQ(report_main({folder.string(), "--out", (dir_ / "a").string(), "-q"}), 0);
@@ -139,6 +191,47 @@ TEST_F(ReportCommand, AnInterruptedReportLeavesTheFolderAsItWas) {
   EXPECT_EQ(left, (std::vector<std::string>{".sliderlab", "earlier.txt"}));
   for (const fs::directory_entry& entry : fs::directory_iterator(dir_))
     EXPECT_EQ(entry.path().filename().string().find(".out.earlier"), std::string::npos);
+}
+
+// a key the run does not read: compare, the sweep and analyze each notice it
+fs::path with_unused_key(const fs::path& folder) {
+  const fs::path file = folder / "4_1_step.ini";
+  std::string text = slurp(file);
+  text = std::regex_replace(text, std::regex("\nshape = step\n"), "\nshape = step\nperiod = 3\n");
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST_F(ReportCommand, QuietMeansNoWarningsAndOtherwiseEachOnce) {
+  const fs::path folder = scenarios(kSweeps);
+  const fs::path file = with_unused_key(folder);
+  const auto quiet =
+      sliderlab("report '" + folder.string() + "' -q --out '" + (dir_ / "a").string() + "'");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const auto loud = sliderlab("report '" + folder.string() + "' --out '" + (dir_ / "b").string() +
+                              "' 2>&1 >/dev/null | grep warning");
+  const std::string warning = file.string() +
+                              ": position_reference.period: warning: not used: "
+                              "position_reference.shape = step does not read it\n";
+  EXPECT_EQ(loud.out, warning);
+}
+
+// the sweep's "--resume continues" hint is the sweep command's: a report starts afresh
+TEST_F(ReportCommand, AReportStoppedDuringASweepSaysNothingOfResuming) {
+  const fs::path folder = scenarios(
+      "[4_1_step.ini big]\ntitle = t\ngrid = observer.k=1:20:20\ngrid = observer.mu=1:2:20\n");
+  const fs::path out = dir_ / "out";
+  const fs::path partial = out / "4_1_step/sweep_big/sweep.csv.partial";
+  const fs::path err = dir_ / "report.err";
+  // the stop is sent once the sweep has started writing rows
+  const auto r =
+      sliderlab("report '" + folder.string() + "' -q --out '" + out.string() + "' 2>'" +
+                err.string() + "' & pid=$!; for i in $(seq 600); do [ -e '" + partial.string() +
+                "' ] && break; sleep 0.05; done; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 130) << slurp(err);
+  EXPECT_EQ(slurp(err), "sliderlab report: interrupted (SIGINT)\n");
+  EXPECT_FALSE(fs::exists(out));  // a new folder, removed again
 }
 
 TEST_F(ReportCommand, BadInputIsRefusedBeforeAnythingIsWritten) {
