@@ -1,8 +1,11 @@
-// `sliderlab check SCENARIO...|DIR [--json FILE] [--markdown] [--out DIR]`: every claim of
-// the scenarios (check/check.h), run and evaluated, as one table.
+// `sliderlab check SCENARIO...|DIR [--cases A,B] [--json FILE] [--markdown] [--out DIR]
+// [--section.key=value ...]`: every claim of the scenarios (check/check.h), run and
+// evaluated, as one table.
 //
-//   files or folders → [every scenario prepared: cases loaded, claims' names checked]
-//     (bad input stops here, exit 2, nothing run or written)
+//   files or folders + --cases (the cases of each file to run) + scenario keys (for every
+//     case and sweep point) → [every scenario prepared: cases, imported cases and sweep
+//     points loaded, claims' names checked] (bad input stops here, exit 2, nothing run or
+//     written)
 //     → [cases simulated, metrics only; with --out each case's trace, metrics and
 //       scenario.ini in OUT/<scenario>/<case>/] → claims evaluated
 //     → table on stdout (--markdown: the README's table), --json FILE the same as JSON
