@@ -132,7 +132,7 @@ std::optional<std::string> name_problem(const std::string& name, const ClaimScop
     return metric(w[2]);
   }
   if (w.size() == 3 && sweep) {
-    if (const auto bad = metric(w[1])) return bad;
+    if (auto bad = metric(w[1])) return bad;
     if (among(sweep_stat_names(), w[2])) return std::nullopt;
     return "unknown statistic '" + w[2] + "'" + in + " (" + joined(sweep_stat_names()) + ")";
   }
