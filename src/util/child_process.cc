@@ -6,6 +6,7 @@
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -79,6 +80,25 @@ class SigpipeGuard {
   sigset_t previous_{};
   bool was_pending_ = false;
 };
+
+// How long a child asked to stop (SIGTERM) may take before it is killed (SIGKILL): ffmpeg
+// blocked reading an open, empty pipe notes a SIGTERM and goes on waiting for input.
+constexpr long kStopGraceNs = 2'000'000'000;
+constexpr long kStopPollNs = 5'000'000;
+
+// Reaps pid, sending SIGKILL if it has not ended within the grace; async-signal-safe
+// (waitpid, nanosleep, kill).
+void reap_within_grace(pid_t pid) noexcept {
+  for (long waited = 0; waited < kStopGraceNs; waited += kStopPollNs) {
+    const pid_t ended = ::waitpid(pid, nullptr, WNOHANG);
+    if (ended == pid || (ended < 0 && errno != EINTR)) return;
+    const timespec pause{0, kStopPollNs};
+    ::nanosleep(&pause, nullptr);
+  }
+  ::kill(pid, SIGKILL);
+  while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+  }
+}
 
 int exit_status_of(int status) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
@@ -258,8 +278,7 @@ int ChildProcess::wait() {
     if (interrupt_signal() != 0) {
       if (release_slot(slot_)) {
         ::kill(pid_, SIGTERM);
-        while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
-        }
+        reap_within_grace(pid_);
       }
       pid_ = -1;
       throw_if_interrupted();
@@ -283,9 +302,7 @@ void terminate_live_children(int signal_number) noexcept {
     if (pid > 0 && entry.compare_exchange_strong(pid, 0)) claimed[count++] = pid;
   }
   for (int i = 0; i < count; ++i) ::kill(claimed[i], signal_number);
-  for (int i = 0; i < count; ++i)
-    while (::waitpid(claimed[i], nullptr, 0) < 0 && errno == EINTR) {
-    }
+  for (int i = 0; i < count; ++i) reap_within_grace(claimed[i]);
 }
 
 int live_child_count() noexcept {

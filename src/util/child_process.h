@@ -53,7 +53,8 @@ class ChildProcess {
   std::error_code write(const void* data, std::size_t bytes);
   // Closes the child's stdin and waits for it to end. Returns its exit status, or 128 + the
   // number of the signal that ended it. Throws std::runtime_error if it cannot be reaped,
-  // and util::Interrupted after ending and reaping the child once a stop was asked for.
+  // and util::Interrupted after ending and reaping the child once a stop was asked for
+  // (SIGTERM, then SIGKILL if it has not ended within 2 s).
   int wait();
 
   pid_t pid() const { return pid_; }  // -1 once reaped
@@ -67,8 +68,10 @@ class ChildProcess {
   int slot_ = -1;   // its entry in the live-children table
 };
 
-// Sends signal_number to every child not yet reaped, then reaps them. Async-signal-safe
-// (kill and waitpid over a fixed table), for a handler that goes on to end the process.
+// Sends signal_number to every child not yet reaped, then reaps them, killing (SIGKILL) any
+// that has not ended within 2 s: a child may ignore the signal (ffmpeg reading an open,
+// empty pipe does). Async-signal-safe (kill, waitpid and nanosleep over a fixed table), for
+// a handler that goes on to end the process.
 void terminate_live_children(int signal_number) noexcept;
 // How many children are running or unreaped (at most 64 at once).
 int live_child_count() noexcept;
