@@ -27,6 +27,8 @@ void Simulation::control(report::TraceRow& row) {
   }
   if (tick_ % setup_.sample_ratio == 0) {
     control::FrictionEstimator* observer = setup_.observer.get();
+    // with a sensor the observer starts from its first measured velocity, not the true one
+    if (observer && tick_ == 0 && sensor_) observer->reset(measured.v);
     if (observer && tick_ > 0) {
       const double mean = held_.observer_ticks == 1 ? held_.observer_input
                                                     : held_.observer_input / held_.observer_ticks;

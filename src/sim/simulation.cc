@@ -18,7 +18,9 @@ Simulation::Simulation(SimulationSetup setup)
                                std::move(setup_.load_friction));
   ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
-  if (setup_.observer) setup_.observer->reset(rig_->velocity());
+  // with a sensor the observer starts from the sensor's first reading (control(), tick 0):
+  // it sees only measured signals
+  if (setup_.observer && !setup_.sensor.enabled()) setup_.observer->reset(rig_->velocity());
   if (setup_.actuator.enabled())
     limiter_.emplace(setup_.actuator, setup_.rig.dt * setup_.sample_ratio);
   if (setup_.sensor.enabled())

@@ -151,5 +151,38 @@ TEST(Sensor, GaussianSourceIsTheSameSequenceForASeed) {
   EXPECT_TRUE(differs);
 }
 
+// With a sensor the observer sees only measured signals, from its first reading on: at
+// v(0) = 0.5 m/s the difference velocity reads 0 at t = 0, so the observer starts at
+// v = 0 (F_hat = 0, not +a_hat), and over the first tick (its input, the delayed command,
+// is still 0) z stays at its reset value a_0 + g(0) = a_0: a_hat(1) = a_0 - g(v_meas(1)),
+// g(v) = 5 |v|^1.2. Reset from the true 0.5 m/s it would carry an extra g(0.5) = 2.18 N.
+TEST(Sensor, ObserverStartsFromTheFirstMeasuredVelocity) {
+  constexpr double kInitialEstimate = 3.0;
+  const auto g = [](double v) { return 5.0 * std::pow(std::abs(v), 1.2); };
+  const auto result = testing::run_file(
+      "scenarios/thesis/4_1_step.ini",
+      {"--initial.velocity=0.5", "--observer.initial_estimate=3", "--sensor.resolution=1e-6",
+       "--sensor.velocity=difference", "--scenario.duration=0.01"});
+  const auto& rows = result.trace.rows;
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_EQ(rows[0].v, 0.5);
+  EXPECT_EQ(rows[0].v_meas, 0.0);
+  EXPECT_EQ(rows[0].F_hat, 0.0);
+  EXPECT_EQ(rows[0].a_hat, kInitialEstimate);
+  EXPECT_EQ(rows[0].u_delayed, 0.0);
+  ASSERT_GT(rows[1].v_meas, 0.4);
+  EXPECT_NEAR(rows[1].a_hat, kInitialEstimate - g(rows[1].v_meas), 1e-12);
+  EXPECT_NEAR(rows[1].F_hat, rows[1].a_hat, 1e-12);
+  // a velocity read exactly (delayed with the position) starts the observer at 0.5 m/s
+  const auto exact = testing::run_file(
+      "scenarios/thesis/4_1_step.ini",
+      {"--initial.velocity=0.5", "--observer.initial_estimate=3", "--sensor.resolution=1e-6",
+       "--scenario.duration=0.01"});
+  EXPECT_EQ(exact.trace.rows[0].v_meas, 0.5);
+  EXPECT_EQ(exact.trace.rows[0].F_hat, kInitialEstimate);
+  EXPECT_NEAR(exact.trace.rows[1].a_hat,
+              kInitialEstimate + g(0.5) - g(exact.trace.rows[1].v_meas), 1e-12);
+}
+
 }  // namespace
 }  // namespace sliderlab::sim
