@@ -248,12 +248,22 @@ std::string write_table(const fs::path& out, const std::string& stem,
                         const std::vector<std::vector<std::string>>& labels,
                         const std::vector<Run>& runs) {
   fs::create_directories(out);
+  // a benchmark's quantities follow the metrics, as columns of the first run's kind (a
+  // case of another kind leaves them empty)
+  const sim::BenchmarkKind kind = runs.front().scenario.benchmark.kind;
+  const std::vector<std::string> extra = sim::benchmark_columns(kind);
   std::vector<report::CaseMetrics> table;
   table.reserve(runs.size());
-  for (size_t i = 0; i < runs.size(); ++i) table.push_back({labels[i], runs[i].metrics});
-  util::write_file_atomically(out / (stem + ".csv"), report::comparison_csv(label_columns, table));
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto& benchmark = runs[i].benchmark;
+    table.push_back({labels[i], runs[i].metrics,
+                     benchmark && benchmark->kind == kind ? sim::benchmark_cells(*benchmark)
+                                                          : std::vector<std::string>(extra.size())});
+  }
+  util::write_file_atomically(out / (stem + ".csv"),
+                              report::comparison_csv(label_columns, table, extra));
   std::string markdown =
-      report::comparison_markdown(runs.front().scenario.name, label_columns, table);
+      report::comparison_markdown(runs.front().scenario.name, label_columns, table, extra);
   util::write_file_atomically(out / (stem + ".md"), markdown);
   return markdown;
 }

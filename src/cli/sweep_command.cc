@@ -1,5 +1,6 @@
 #include "cli/sweep_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "cli/output_folder.h"
 #include "cli/runs.h"
 #include "scenario/unused.h"
+#include "sim/benchmark_quantities.h"
 #include "sweep/grid.h"
 #include "sweep/manifest.h"
 #include "sweep/point_measure.h"
@@ -37,7 +39,8 @@ const RunsCommand kSweep{
     .synopsis = " --grid KEY=V1,V2,...|KEY=START:STOP:N|KEY=log:START:STOP:N [--grid ...]",
     .writes =
         "Runs the scenario at every point of a grid of key values, on all cores, and writes one\n"
-        "row per point to OUT/sweep.csv (point, the grid keys, every metric, diverged; in point\n"
+        "row per point to OUT/sweep.csv (point, the grid keys, every metric, diverged, then a\n"
+        "benchmark's quantities as benchmark_* columns when benchmark.kind is set; in point\n"
         "order, the same bytes for any --jobs), OUT/sweep.md, OUT/sweep.png (a heat map for two\n"
         "axes, a line for one) and OUT/sweep.json (what --resume and `sliderlab merge` check).\n"
         "Rows are appended to OUT/sweep.csv.partial as points finish; it becomes sweep.csv at\n"
@@ -112,6 +115,12 @@ SweepPlan plan_of(const po::variables_map& values) {
   return plan;
 }
 
+std::string join_words(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+  return text;
+}
+
 std::string point_name(size_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "point_%03zu", index);
@@ -119,9 +128,12 @@ std::string point_name(size_t index) {
 }
 
 // a point whose trace is kept: run through the run writer into its own folder
-report::Metrics traced_point(const scenario::Scenario& s, const fs::path& dir) {
+report::Metrics traced_point(const scenario::Scenario& s, const fs::path& dir,
+                             std::vector<std::string>& benchmark_cells) {
   Run run{"", s, {}, {}};
   write_run(run, dir, false);
+  benchmark_cells = run.benchmark ? sim::benchmark_cells(*run.benchmark)
+                                  : std::vector<std::string>{};
   return run.metrics;
 }
 
@@ -139,13 +151,18 @@ scenario::Scenario point_scenario(const RunsOptions& options, const sweep::Grid&
 // Every axis value loaded and built on its own, so a bad value is reported before any
 // output rather than at the point that first uses it.
 void check_axes(const RunsOptions& options, const sweep::Grid& grid) {
-  for (const sweep::Axis& axis : grid.axes())
+  for (const sweep::Axis& axis : grid.axes()) {
+    // the benchmark's kind names the CSV's columns, the same for every point
+    if (axis.key == "benchmark.kind")
+      throw UsageError("command line: --grid: benchmark.kind names the sweep's columns and "
+                       "cannot be swept (sweep one kind per run)");
     for (const std::string& value : axis.values) {
       scenario::LoadOptions load = load_options(options);
       load.overrides_source = "command line: --grid";
       load.overrides.emplace_back(axis.key, value);
       scenario::build_simulation(scenario::load(options.scenario, load));
     }
+  }
 }
 
 // The resolved keys without comment lines: those name files by the path they were given
@@ -221,6 +238,13 @@ int sweep_main(const std::vector<std::string>& args) {
     const SweepPlan plan = plan_of(parsed->values);
     const scenario::Scenario base = scenario::load(options.scenario, load_options(options));
     check_axes(options, plan.grid);
+    const std::vector<std::string> benchmark = sim::benchmark_columns(base.benchmark.kind);
+    if (plan.rank.starts_with("benchmark_") &&
+        std::find(benchmark.begin(), benchmark.end(), plan.rank) == benchmark.end())
+      throw UsageError("command line: --rank: no column '" + plan.rank +
+                       "': the scenario's benchmark.kind = " +
+                       std::string(util::enum_name(base.benchmark.kind)) + " has " +
+                       (benchmark.empty() ? std::string("none") : join_words(benchmark)));
     const size_t rows = plan.shard.row_count(plan.grid.size());
     if (rows > 0)
       for (const scenario::UnusedKey& u :
@@ -229,7 +253,8 @@ int sweep_main(const std::vector<std::string>& args) {
     const fs::path out =
         options.out_given ? options.out : default_output_folder(base.name, "-sweep");
     const sweep::Manifest manifest = manifest_of(options, plan, base);
-    const std::string header = sweep::header_line(plan.grid.keys());
+    // a benchmark's quantities (benchmark.kind) are columns after the metrics
+    const std::string header = sweep::header_line(plan.grid.keys(), benchmark);
     const std::optional<size_t> done = prepare_folder(out, plan, manifest, header);
     if (done) {
       sweep::RowWriter writer(out / "sweep.csv.partial", header);
@@ -237,9 +262,11 @@ int sweep_main(const std::vector<std::string>& args) {
       const auto evaluate = [&](size_t row) {
         const size_t point = plan.shard.point_of_row(row);
         const scenario::Scenario s = point_scenario(options, plan.grid, point);
-        const report::Metrics metrics =
-            plan.traces ? traced_point(s, out / point_name(point)) : sweep::measure_point(s);
-        return sweep::PointOutcome{sweep::row_line(point, plan.grid.point(point), metrics),
+        std::vector<std::string> cells;
+        const report::Metrics metrics = plan.traces
+                                            ? traced_point(s, out / point_name(point), cells)
+                                            : sweep::measure_point(s, cells);
+        return sweep::PointOutcome{sweep::row_line(point, plan.grid.point(point), metrics, cells),
                                    metrics.diverged};
       };
       size_t written = *done;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 
 #include "util/decimal.h"
 
@@ -16,16 +17,24 @@ std::string readable(double x) {
   return buffer;
 }
 
+// a number cell at four significant digits, "-" for none
+std::string readable(const std::string& cell) {
+  return cell.empty() ? "-" : readable(std::strtod(cell.c_str(), nullptr));
+}
+
 }  // namespace
 
 std::string comparison_csv(const std::vector<std::string>& label_columns,
-                           const std::vector<CaseMetrics>& cases) {
+                           const std::vector<CaseMetrics>& cases,
+                           const std::vector<std::string>& extra_columns) {
   std::string out;
   for (const std::string& column : label_columns) out += column + ",";
   out +=
       "iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged,"
       "settled,tail_error_pp,tail_error_frequency_hz,tail_u_pp,tail_f_hat_pp,u_rms,u_peak,"
-      "u_total_variation,stalled\n";
+      "u_total_variation,stalled";
+  for (const std::string& column : extra_columns) out += "," + column;
+  out += "\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
     for (const std::string& label : c.labels) out += label + ",";
@@ -39,14 +48,17 @@ std::string comparison_csv(const std::vector<std::string>& label_columns,
            (m.tail_error_frequency_hz ? shortest_decimal(*m.tail_error_frequency_hz) : "") + "," +
            shortest_decimal(m.tail_u_pp) + "," + shortest_decimal(m.tail_f_hat_pp) + "," +
            shortest_decimal(m.u_rms) + "," + shortest_decimal(m.u_peak) + "," +
-           shortest_decimal(m.u_total_variation) + "," + (m.stalled ? "true" : "false") + "\n";
+           shortest_decimal(m.u_total_variation) + "," + (m.stalled ? "true" : "false");
+    for (const std::string& cell : c.extra) out += "," + cell;
+    out += "\n";
   }
   return out;
 }
 
 std::string comparison_markdown(const std::string& title,
                                 const std::vector<std::string>& label_columns,
-                                const std::vector<CaseMetrics>& cases) {
+                                const std::vector<CaseMetrics>& cases,
+                                const std::vector<std::string>& extra_columns) {
   std::string out = "# " + title + "\n\n|";
   std::string rule = "|";
   for (const std::string& column : label_columns) {
@@ -55,8 +67,13 @@ std::string comparison_markdown(const std::string& title,
   }
   out +=
       " IAE | ISE | settling 2 % (s) | overshoot (%) | steady-state error | max tail error | "
-      "diverged | tail e p-p | tail e (Hz) | tail F_hat p-p (N) | u RMS (N) | stalled |\n";
-  out += rule + "---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n";
+      "diverged | tail e p-p | tail e (Hz) | tail F_hat p-p (N) | u RMS (N) | stalled |";
+  rule += "---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|";
+  for (const std::string& column : extra_columns) {
+    out += " " + column + " |";
+    rule += "---:|";
+  }
+  out += "\n" + rule + "\n";
   for (const auto& c : cases) {
     const Metrics& m = c.metrics;
     out += "|";
@@ -70,7 +87,9 @@ std::string comparison_markdown(const std::string& title,
            (m.diverged ? "yes" : "no") + " | " + readable(m.tail_error_pp) + " | " +
            (m.tail_error_frequency_hz ? readable(*m.tail_error_frequency_hz) : "-") + " | " +
            readable(m.tail_f_hat_pp) + " | " + readable(m.u_rms) + " | " +
-           (m.stalled ? "yes" : "no") + " |\n";
+           (m.stalled ? "yes" : "no") + " |";
+    for (const std::string& cell : c.extra) out += " " + readable(cell) + " |";
+    out += "\n";
   }
   return out;
 }

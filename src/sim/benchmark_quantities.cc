@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "util/decimal.h"
+
 namespace sliderlab::sim {
 
 namespace {
@@ -121,33 +123,64 @@ std::string benchmark_summary(const BenchmarkQuantities& q) {
   return out;
 }
 
-std::string with_benchmark(const std::string& metrics_json, const BenchmarkQuantities& q) {
-  using json = nlohmann::ordered_json;
-  const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : nullptr; };
-  json b;
-  b["kind"] = util::enum_name(q.kind);
+std::vector<BenchmarkValue> benchmark_values(const BenchmarkQuantities& q) {
   switch (q.kind) {
     case BenchmarkKind::stick_slip:
-      b["slips"] = q.slips;
-      b["period"] = optional(q.period);
-      b["slip_time"] = optional(q.slip_time);
-      b["peak_friction"] = q.peak_friction;
-      b["min_friction"] = optional(q.min_friction);
-      b["peak_slip_speed"] = q.peak_slip_speed;
-      b["peak_spring_force"] = q.peak_spring_force;
-      break;
+      return {{"slips", static_cast<double>(q.slips), true},
+              {"period", q.period},
+              {"slip_time", q.slip_time},
+              {"peak_friction", q.peak_friction},
+              {"min_friction", q.min_friction},
+              {"peak_slip_speed", q.peak_slip_speed},
+              {"peak_spring_force", q.peak_spring_force}};
     case BenchmarkKind::breakaway:
-      b["breakaway_force"] = optional(q.breakaway_force);
-      b["breakaway_time"] = optional(q.breakaway_time);
-      break;
+      return {{"breakaway_force", q.breakaway_force}, {"breakaway_time", q.breakaway_time}};
     case BenchmarkKind::presliding:
-      b["presliding_stiffness"] = optional(q.presliding_stiffness);
-      b["displacement_range"] = q.displacement_range;
-      b["friction_range"] = q.friction_range;
-      b["friction_work"] = q.friction_work;
-      break;
+      return {{"presliding_stiffness", q.presliding_stiffness},
+              {"displacement_range", q.displacement_range},
+              {"friction_range", q.friction_range},
+              {"friction_work", q.friction_work}};
     case BenchmarkKind::none:
       break;
+  }
+  return {};
+}
+
+namespace {
+
+BenchmarkQuantities none_of(BenchmarkKind kind) {
+  BenchmarkQuantities q;
+  q.kind = kind;
+  return q;
+}
+
+}  // namespace
+
+std::vector<std::string> benchmark_columns(BenchmarkKind kind) {
+  std::vector<std::string> columns;
+  for (const BenchmarkValue& value : benchmark_values(none_of(kind)))
+    columns.push_back("benchmark_" + value.name);
+  return columns;
+}
+
+std::vector<std::string> benchmark_cells(const BenchmarkQuantities& q) {
+  std::vector<std::string> cells;
+  for (const BenchmarkValue& value : benchmark_values(q))
+    cells.push_back(value.value ? util::shortest_decimal(*value.value) : "");
+  return cells;
+}
+
+std::string with_benchmark(const std::string& metrics_json, const BenchmarkQuantities& q) {
+  using json = nlohmann::ordered_json;
+  json b;
+  b["kind"] = util::enum_name(q.kind);
+  for (const BenchmarkValue& value : benchmark_values(q)) {
+    if (!value.value)
+      b[value.name] = nullptr;
+    else if (value.integer)
+      b[value.name] = std::lround(*value.value);
+    else
+      b[value.name] = *value.value;
   }
   json j = json::parse(metrics_json);
   j["benchmark"] = b;

@@ -24,6 +24,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "report/trace.h"
 #include "sim/spring.h"
@@ -89,6 +90,18 @@ class BenchmarkWatch final : public report::TraceSink {
 // the quantities of q's kind as printed by `sliderlab run`: lines, each indented, each
 // ending in '\n'
 std::string benchmark_summary(const BenchmarkQuantities& q);
+// one quantity of a kind, by the name metrics.json gives it (nullopt: not reached)
+struct BenchmarkValue {
+  std::string name;
+  std::optional<double> value;
+  bool integer = false;  // a count
+};
+// q's quantities of its kind, in print order
+std::vector<BenchmarkValue> benchmark_values(const BenchmarkQuantities& q);
+// the kind's quantities as table columns, "benchmark_<name>" (none: no column), and q's
+// cells for them: shortest round-trip decimals, "" for a quantity not reached
+std::vector<std::string> benchmark_columns(BenchmarkKind kind);
+std::vector<std::string> benchmark_cells(const BenchmarkQuantities& q);
 // a metrics JSON object (report::metrics_json) with the quantities of q's kind added as
 // its "benchmark" member (null for a quantity not reached)
 std::string with_benchmark(const std::string& metrics_json, const BenchmarkQuantities& q);

@@ -60,12 +60,19 @@ std::string next_row(std::ifstream& in, const fs::path& csv, size_t point) {
 Manifest merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
   Manifest merged;
   const std::vector<fs::path> shards = checked_shards(dirs, out, merged);
-  const std::string header = header_line(Grid(merged.axes, merged.zip).keys());
+  const std::string grid_header = header_line(Grid(merged.axes, merged.zip).keys());
+  // a benchmark's columns may follow the metrics: the first shard says which, all agree
+  std::string header;
   std::vector<std::unique_ptr<std::ifstream>> inputs;
   for (const fs::path& dir : shards) {
     inputs.push_back(std::make_unique<std::ifstream>(dir / "sweep.csv", std::ios::binary));
     std::string line;
-    if (!std::getline(*inputs.back(), line) || line + "\n" != header)
+    const bool read = static_cast<bool>(std::getline(*inputs.back(), line));
+    if (header.empty() && read &&
+        (line + "\n" == grid_header ||
+         line.starts_with(grid_header.substr(0, grid_header.size() - 1) + ",benchmark_")))
+      header = line + "\n";
+    if (!read || line + "\n" != header)
       throw SweepInputError((dir / "sweep.csv").string() + ": not the header of this grid");
   }
   const bool created = !fs::exists(out);

@@ -15,6 +15,9 @@ bool is_number_metric(const std::string& name) {
          std::find(metrics.begin(), metrics.end(), name) != metrics.end();
 }
 
+// a benchmark's quantity (sim/benchmark_quantities.h): a column only where one is set
+bool is_benchmark_column(const std::string& name) { return name.starts_with("benchmark_"); }
+
 size_t position(const std::vector<std::string>& header, const std::string& name) {
   const auto at = std::find(header.begin(), header.end(), name);
   if (at == header.end()) throw SweepInputError("no column '" + name + "' in the sweep's CSV");
@@ -24,10 +27,11 @@ size_t position(const std::vector<std::string>& header, const std::string& name)
 }  // namespace
 
 void check_rank_metric(const std::string& metric) {
-  if (is_number_metric(metric)) return;
+  if (is_number_metric(metric) || is_benchmark_column(metric)) return;
   std::string known;
   for (const std::string& name : metric_columns())
     if (is_number_metric(name)) known += (known.empty() ? "" : ", ") + name;
+  known += ", benchmark_<quantity> with a benchmark";
   throw SweepInputError("command line: --rank: unknown metric '" + metric + "' (" + known + ")");
 }
 

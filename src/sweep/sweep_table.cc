@@ -81,20 +81,24 @@ const std::vector<std::string>& metric_columns() {
   return columns;
 }
 
-std::string header_line(const std::vector<std::string>& keys) {
+std::string header_line(const std::vector<std::string>& keys,
+                        const std::vector<std::string>& extra_columns) {
   std::string line = "point";
   for (const std::string& key : keys) line += "," + key;
   for (const std::string& column : metric_columns()) line += "," + column;
+  for (const std::string& column : extra_columns) line += "," + column;
   return line + "\n";
 }
 
-std::string row_line(size_t point, const std::vector<std::string>& values, const Metrics& m) {
+std::string row_line(size_t point, const std::vector<std::string>& values, const Metrics& m,
+                     const std::vector<std::string>& extra_cells) {
   std::string line = std::to_string(point);
   for (const std::string& value : values) line += "," + value;
   for (const auto& [name, field] : kColumns) {
     line += ',';
     std::visit(AppendCell{line, m}, field);
   }
+  for (const std::string& cell : extra_cells) line += "," + cell;
   return line + "\n";
 }
 
@@ -127,6 +131,9 @@ bool CsvReader::next(std::vector<std::string>& cells) {
 }
 
 size_t label_columns(const std::vector<std::string>& header) {
+  // keys are section.key words, so the first metric's name marks the end of the labels
+  const auto first_metric = std::find(header.begin(), header.end(), metric_columns().front());
+  if (first_metric != header.end()) return static_cast<size_t>(first_metric - header.begin());
   return header.size() - std::min(header.size(), metric_columns().size());
 }
 

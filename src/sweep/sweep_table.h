@@ -22,11 +22,14 @@ namespace sliderlab::sweep {
 // the metric columns, in CSV order, diverged last
 const std::vector<std::string>& metric_columns();
 
-// "point,KEY...,METRIC...,diverged\n"
-std::string header_line(const std::vector<std::string>& keys);
+// "point,KEY...,METRIC...,diverged[,EXTRA...]\n": extra columns (a benchmark's
+// quantities, sim/benchmark_quantities.h) follow diverged
+std::string header_line(const std::vector<std::string>& keys,
+                        const std::vector<std::string>& extra_columns = {});
 // one point's line, ending in '\n'
 std::string row_line(std::size_t point, const std::vector<std::string>& values,
-                     const report::Metrics& metrics);
+                     const report::Metrics& metrics,
+                     const std::vector<std::string>& extra_cells = {});
 
 // "a,b,,c" → {"a", "b", "", "c"} (no quoting: keys and values hold no commas)
 std::vector<std::string> split_cells(const std::string& line);
@@ -48,7 +51,7 @@ class CsvReader {
   std::string line_;
 };
 
-// The point and key columns of a header: those before the metrics.
+// The point and key columns of a header: those before the metrics (iae first).
 std::size_t label_columns(const std::vector<std::string>& header);
 
 // The Markdown table: "# title", the header and rule lines, then one line per row (the
