@@ -14,6 +14,7 @@
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "cli/output_folder.h"
+#include "cli/two_mass_note.h"
 #include "control/frequency_response.h"
 #include "control/stability_verdict.h"
 #include "report/plot.h"
@@ -76,6 +77,7 @@ struct LoopReport {
   std::vector<std::string> gain_names;  // e.g. {"Pv"} or {"Pv", "Iv"}, one per gain
   std::vector<double> gains;
   std::optional<control::CriticalGain> critical;  // of gain_loop
+  std::optional<LoopAtCompliance> compliance = {};  // a two-mass rig's coupling (rigid model)
 };
 
 std::string number(double x, int precision = 6) {
@@ -146,6 +148,7 @@ void print_text(std::ostream& out, const LoopReport& r) {
           << (r.critical->above_stable ? "stable" : "unstable") << "\n";
     }
   }
+  if (r.compliance) out << loop_compliance_text(*r.compliance);
   out << "  verdict          " << (v.stable ? "stable" : "unstable") << "\n";
 }
 
@@ -176,6 +179,7 @@ nlohmann::json to_json(const LoopReport& r) {
                       {"nyquist_agrees", v.nyquist_agrees},
                       {"stable", v.stable},
                       {"characteristic", a.model.characteristic().to_string(12)}};
+  if (r.compliance) j["compliance"] = loop_compliance_json(*r.compliance);
   if (r.critical) {
     nlohmann::json gains = nlohmann::json::object();
     for (size_t i = 0; i < r.gains.size() && i < r.gain_names.size(); ++i)
@@ -275,6 +279,10 @@ int analyze_main(const std::vector<std::string>& args) {
   std::vector<BodeLoop> bode;  // computed before anything is written
   try {
     reports = analyze_scenario(s);
+    if (const std::optional<TwoMassNote> note = two_mass_note(s))
+      for (LoopReport& r : reports)
+        r.compliance = loop_at_compliance(*note, r.analysis.model.loop(),
+                                          r.analysis.margins.gain_crossover_omega);
     for (const LoopReport& r : reports) bode.push_back(bode_loop(r.analysis));
   } catch (const scenario::ScenarioError&) {
     throw;
@@ -291,10 +299,11 @@ int analyze_main(const std::vector<std::string>& args) {
     for (const auto& j : all) text << j.dump() << "\n";
   } else {
     text << "scenario " << s.name << ": " << util::enum_name(s.controller_type) << ", "
-         << util::enum_name(s.control_mode) << " control, M = " << s.mass << " kg, Td = " << s.delay
-         << " s (model M = " << s.model_mass.value_or(s.mass)
+         << util::enum_name(s.control_mode) << " control, M = " << s.rigid_mass()
+         << " kg, Td = " << s.delay << " s (model M = " << s.controller_mass()
          << " kg, Td = " << s.model_delay.value_or(s.delay)
          << " s); linear model, no friction, no observer\n";
+    if (const std::optional<TwoMassNote> note = two_mass_note(s)) text << two_mass_text(*note);
     for (const LoopReport& r : reports) print_text(text, r);
     // the outermost loop's characteristic is the whole cascade's
     text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")

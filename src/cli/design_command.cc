@@ -12,6 +12,7 @@
 #include "cli/command_line.h"
 #include "cli/design_discrete.h"
 #include "cli/exit_codes.h"
+#include "cli/two_mass_note.h"
 #include "control/design.h"
 #include "scenario/loop_models.h"
 #include "scenario/scenario.h"
@@ -122,10 +123,17 @@ nlohmann::json smith_json(const DesignedLoop& loop) {
   return j;
 }
 
-void print_smith(std::ostream& out, const std::vector<DesignedLoop>& loops, bool json) {
+nlohmann::json with_members(nlohmann::json j, const nlohmann::json& members) {
+  j.update(members);
+  return j;
+}
+
+// with_json: members added to each loop's JSON object (a two-mass rig's note)
+void print_smith(std::ostream& out, const std::vector<DesignedLoop>& loops, bool json,
+                 const nlohmann::json& with_json = nlohmann::json::object()) {
   for (const DesignedLoop& loop : loops) {
     if (json)
-      out << smith_json(loop).dump() << "\n";
+      out << with_members(smith_json(loop), with_json).dump() << "\n";
     else
       print_smith_text(out, loop);
   }
@@ -154,7 +162,7 @@ std::vector<BaselineLoop> baseline_loops(const scenario::Scenario& s) {
   std::vector<BaselineLoop> loops;
   const TransferFunction cv = scenario::baseline_controller(s, s.velocity_loop);
   const double scale = scenario::baseline_force_scale(s);
-  const TransferFunction tv = unity_feedback({cv.num * scale, cv.den * s_poly * s.mass});
+  const TransferFunction tv = unity_feedback({cv.num * scale, cv.den * s_poly * s.rigid_mass()});
   loops.push_back({scenario::LoopRole::velocity, &s.velocity_loop, cv, scale, tv});
   if (s.position_mode()) {
     const TransferFunction cp = scenario::baseline_controller(s, s.position_loop);
@@ -181,7 +189,7 @@ void print_baseline_text(std::ostream& out, const scenario::Scenario& s, const B
   if (b.loop == scenario::LoopRole::velocity) {
     out << "  u = ";
     if (b.spec->mass_normalised) out << b.scale << " kg * ";
-    out << "C(s) (v_ref - v), the rig's plant e^{-" << delay.str() << " s} / (" << s.mass
+    out << "C(s) (v_ref - v), the rig's plant e^{-" << delay.str() << " s} / (" << s.rigid_mass()
         << " s)\n";
   } else {
     out << "  v_cmd = C(s) (r_p - p), around the velocity loop\n";
@@ -205,8 +213,15 @@ nlohmann::json baseline_json(const scenario::Scenario& s, const BaselineLoop& b)
 }
 
 void print_scenario_design(std::ostream& out, const scenario::Scenario& s, bool json) {
+  // a two-mass rig is designed as its rigid body: said ahead of the loops, and in each
+  // loop's JSON as "two_mass"
+  const std::optional<TwoMassNote> note = two_mass_note(s);
+  nlohmann::json with_json = nlohmann::json::object();
+  if (note) with_json["two_mass"] = two_mass_json(*note);
+  if (note && !json && s.controller_type != scenario::ControllerType::open_loop)
+    out << two_mass_text(*note);
   if (s.controller_type == scenario::ControllerType::smith) {
-    print_smith(out, scenario::design_loops(s), json);
+    print_smith(out, scenario::design_loops(s), json, with_json);
     return;
   }
   if (s.controller_type == scenario::ControllerType::open_loop) {
@@ -217,7 +232,7 @@ void print_scenario_design(std::ostream& out, const scenario::Scenario& s, bool 
   }
   for (const BaselineLoop& b : baseline_loops(s)) {
     if (json)
-      out << baseline_json(s, b).dump() << "\n";
+      out << with_members(baseline_json(s, b), with_json).dump() << "\n";
     else
       print_baseline_text(out, s, b);
   }

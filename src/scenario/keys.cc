@@ -244,7 +244,8 @@ std::vector<Binding> make_bindings() {
   b.push_back(field("controller.mode", &Scenario::control_mode, "",
                     "position (both loops) | velocity (velocity loop only)"));
   b.push_back(field("controller.model_mass", &Scenario::model_mass, "kg",
-                    "the controllers' and the observer's model of M (default: plant.mass)"));
+                    "the controllers' and the observer's model of M (default: plant.mass, + load.mass on "
+                    "a two-mass rig)"));
   b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
                     "the controller's model of Td (default: plant.delay)"));
   b.push_back(field("controller.sample_time", &Scenario::sample_time, "s",

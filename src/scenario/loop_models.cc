@@ -14,7 +14,9 @@ double baseline_force_scale(const Scenario& s) {
 }
 
 ScenarioLoops loop_models(const Scenario& s) {
-  const control::PlantModel plant{s.mass, s.delay, s.controller_mass(), s.controller_delay()};
+  // a two-mass rig is modelled as its rigid body (cli/two_mass_note.h says what that leaves out)
+  const control::PlantModel plant{s.rigid_mass(), s.delay, s.controller_mass(),
+                                  s.controller_delay()};
   const bool position = s.position_mode();
   if (s.controller_type == ControllerType::smith) {
     const auto designed = design_loops(s);

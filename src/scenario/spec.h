@@ -163,7 +163,9 @@ struct Scenario {
   std::map<std::string, std::string> given;
 
   bool position_mode() const { return control_mode == ControlMode::position; }
-  double controller_mass() const { return model_mass.value_or(mass); }
+  // the rigid body the designs assume: the motor and, on a two-mass rig, the load
+  double rigid_mass() const { return mass + two_mass.load_mass; }
+  double controller_mass() const { return model_mass.value_or(rigid_mass()); }
   double controller_delay() const { return model_delay.value_or(delay); }
   double controller_sample_time() const { return sample_time.value_or(dt); }
   // controller sample / physics tick (a whole number once validated)
