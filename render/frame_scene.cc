@@ -42,16 +42,33 @@ std::string format(const char* pattern, double value) {
   return buffer;
 }
 
-// The rail shows every p and r_p of every lane.
+// where the slider is drawn: the motor on a two-mass rig, else p
+double slider_x(const report::Trace& trace, const TraceRow& row) {
+  return trace.extras & report::kTraceLoad ? row.p_motor : row.p;
+}
+
+// The rail shows every p and r_p of every lane, and a rig's load body and anchor (drawn a
+// link to the right: sized with the props of the rail without them).
 SceneLayout make_layout(const std::vector<Lane>& lanes, const RenderOptions& options) {
   double lo = INFINITY;
   double hi = -INFINITY;
-  for (const Lane& lane : lanes)
+  bool compliant = false;
+  for (const Lane& lane : lanes) {
+    compliant = compliant || (lane.trace.extras & (report::kTraceLoad | report::kTraceAnchor));
     for (const TraceRow& row : lane.trace.rows) {
       lo = std::min({lo, row.p, row.r_p});
       hi = std::max({hi, row.p, row.r_p});
     }
-  return SceneLayout(options.width, options.height, static_cast<int>(lanes.size()), lo, hi);
+  }
+  const int count = static_cast<int>(lanes.size());
+  SceneLayout layout(options.width, options.height, count, lo, hi);
+  if (!compliant) return layout;
+  double right = hi;
+  for (const Lane& lane : lanes)
+    for (const TraceRow& row : lane.trace.rows)
+      right = std::max(right, compliance_extent(layout.props(), row, lane.trace.extras,
+                                                slider_x(lane.trace, row)));
+  return SceneLayout(options.width, options.height, count, lo, right);
 }
 
 }  // namespace
@@ -165,14 +182,15 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
   scene.chart_columns = {chart_columns(charts.position.plot, timeline_.start, timeline_.end, t),
                          chart_columns(charts.friction.plot, timeline_.start, timeline_.end, t)};
 
-  // the slider at p, flat-shaded so its front face has one colour
+  // the slider at p (the motor on a two-mass rig), flat-shaded so its front face has one
+  // colour; a load body, an anchor and their springs beside it
   const double half_width = 0.5 * props.slider_width;
   const double half_depth = 0.5 * props.slider_depth;
-  scene.slider = {{now.p - half_width, 0, -half_depth},
-                  {now.p + half_width, props.slider_height, half_depth},
-                  kSlider};
+  const double body_x = slider_x(lane.trace, now);
+  scene.slider = slider_box(props, body_x, kSlider);
+  scene.compliance = compliance_scene(props, now, lane.trace.extras, body_x);
   const auto arrow = [&](double force, double y, const Color& color) {
-    return Arrow{force, now.p, force * metres_per_newton_, y, 0, props.arrow_thickness, color};
+    return Arrow{force, body_x, force * metres_per_newton_, y, 0, props.arrow_thickness, color};
   };
   scene.command = arrow(command(lane, now), props.arrow_y_command, kCommand);
   scene.friction = arrow(-now.F, props.arrow_y_friction, kFriction);
@@ -202,6 +220,11 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
               {x + stop, 0.5 * props.slider_height, 0.5 * props.rail_depth},
               kEndStop});
   mesh.box(scene.slider);
+  for (const auto& part : {scene.compliance.load, scene.compliance.anchor})
+    if (part) mesh.box(*part);
+  for (const ComplianceScene::Spring& spring : scene.compliance.springs)
+    add_spring(mesh, spring, 0.5 * props.slider_height, half_depth, 0.2 * props.slider_height,
+               kTick);
   for (const Arrow* force : {&scene.command, &scene.friction, &scene.estimate}) mesh.arrow(*force);
   mesh.box_edges(scene.reference_ghost);
 

@@ -17,6 +17,7 @@
 #include "render/font.h"
 #include "render/frame_timeline.h"
 #include "render/render.h"
+#include "render/compliance_geometry.h"
 #include "render/scene_geometry.h"
 #include "render/scene_layout.h"
 #include "render/strip_chart.h"
@@ -29,6 +30,7 @@ struct LaneScene {
   report::TraceRow now;  // the lane's trace sampled at the frame's time
   Box slider;            // at p
   Box reference_ghost;   // at r_p, drawn as edges, slightly larger than the slider
+  ComplianceScene compliance;  // a load body, an anchor and their springs, when the rig has them
   // forces on the slider, stacked above it: the command as it reaches the body and the
   // friction on the body (-F: it opposes motion) and its estimate (-F̂)
   Arrow command;

@@ -10,6 +10,9 @@ using report::TraceRow;
 
 constexpr std::array<double TraceRow::*, 6> kStates = {
     &TraceRow::r_p, &TraceRow::r_v, &TraceRow::v_ref, &TraceRow::p, &TraceRow::v, &TraceRow::t};
+// the rig's optional positions (the drawn load and anchor) are states too
+constexpr std::array<double TraceRow::*, 3> kExtraStates = {&TraceRow::p_motor, &TraceRow::p_load,
+                                                            &TraceRow::x_anchor};
 constexpr std::array<double TraceRow::*, 7> kForces = {
     &TraceRow::u,     &TraceRow::u_delayed, &TraceRow::F,     &TraceRow::F_hat,
     &TraceRow::a_hat, &TraceRow::d,         &TraceRow::F_comp};
@@ -40,6 +43,7 @@ TraceRow sample_at(const report::Trace& trace, double t) {
   const double weight = std::max(0.0, (t - a.t) / (b.t - a.t));
   TraceRow row = a;  // the forces over [a.t, b.t)
   for (const auto field : kStates) row.*field = a.*field + weight * (b.*field - a.*field);
+  for (const auto field : kExtraStates) row.*field = a.*field + weight * (b.*field - a.*field);
   row.t = t;
   return row;
 }

@@ -22,7 +22,8 @@ std::array<double TraceRow::*, kTraceColumns.size()> row_fields() {
 }
 
 std::array<double TraceRow::*, kTraceExtraColumns.size()> extra_fields() {
-  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas, &TraceRow::v_meas};
+  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas, &TraceRow::v_meas,
+          &TraceRow::p_motor,    &TraceRow::p_load,      &TraceRow::x_anchor};
 }
 
 std::vector<std::string_view> split(std::string_view line) {
@@ -159,7 +160,7 @@ Trace read_trace_csv(const std::filesystem::path& path) {
   Trace trace;
   // an optional group only whole
   const auto extra = extra_fields();
-  for (const TraceExtras group : {kTraceLimiter, kTraceSensor}) {
+  for (const TraceExtras group : kTraceGroups) {
     bool whole = true;
     for (size_t i = 0; i < extra.size(); ++i)
       if (kTraceExtraGroup[i] == group) whole = whole && find(kTraceExtraColumns[i]) >= 0;

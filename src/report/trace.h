@@ -40,6 +40,9 @@ struct TraceRow {
   double limiter_out = 0;  // force that left the limiter, N
   double p_meas = 0;       // position as the sensor gives it to controller and observer, m
   double v_meas = 0;       // velocity the controller and observer use, m/s
+  double p_motor = 0;      // a two-mass rig's motor position, m
+  double p_load = 0;       // a two-mass rig's load position, m
+  double x_anchor = 0;     // where the anchor spring is relaxed, anchor + rest length, m
 };
 
 inline constexpr std::array<std::string_view, 13> kTraceColumns = {
@@ -50,11 +53,15 @@ inline constexpr std::array<std::string_view, 13> kTraceColumns = {
 using TraceExtras = unsigned;
 inline constexpr TraceExtras kTraceLimiter = 1;  // limiter_in, limiter_out
 inline constexpr TraceExtras kTraceSensor = 2;   // p_meas, v_meas
-inline constexpr std::array<std::string_view, 4> kTraceExtraColumns = {"limiter_in", "limiter_out",
-                                                                       "p_meas", "v_meas"};
+inline constexpr TraceExtras kTraceLoad = 4;     // p_motor, p_load
+inline constexpr TraceExtras kTraceAnchor = 8;   // x_anchor
+inline constexpr std::array<TraceExtras, 4> kTraceGroups = {kTraceLimiter, kTraceSensor,
+                                                            kTraceLoad, kTraceAnchor};
+inline constexpr std::array<std::string_view, 7> kTraceExtraColumns = {
+    "limiter_in", "limiter_out", "p_meas", "v_meas", "p_motor", "p_load", "x_anchor"};
 // the group of each extra column
-inline constexpr std::array<TraceExtras, 4> kTraceExtraGroup = {kTraceLimiter, kTraceLimiter,
-                                                                kTraceSensor, kTraceSensor};
+inline constexpr std::array<TraceExtras, 7> kTraceExtraGroup = {
+    kTraceLimiter, kTraceLimiter, kTraceSensor, kTraceSensor, kTraceLoad, kTraceLoad, kTraceAnchor};
 
 struct Trace {
   std::vector<TraceRow> rows;

@@ -25,6 +25,7 @@ Simulation::Simulation(SimulationSetup setup)
     limiter_.emplace(setup_.actuator, setup_.rig.dt * setup_.sample_ratio);
   if (setup_.sensor.enabled())
     sensor_.emplace(setup_.sensor, setup_.rig.dt, setup_.rig.dt * setup_.sample_ratio);
+  if (setup_.rig.spring.active()) anchor_.emplace(setup_.rig.spring);
 }
 
 long Simulation::planned_ticks(double duration, double dt) {
@@ -47,6 +48,11 @@ bool Simulation::tick(report::TraceSink& sink) {
   row.r_p = setup_.position_reference(t);
   row.r_v = setup_.velocity_reference(t);
   row.d = setup_.disturbance(t);
+  if (setup_.rig.two_mass.active()) {
+    row.p_motor = rig_->motor_position();
+    row.p_load = rig_->load_position();
+  }
+  if (anchor_) row.x_anchor = anchor_->anchor(t) + setup_.rig.spring.rest_length;
 
   control(row);
   const double f_hat = row.F_hat;
@@ -123,7 +129,9 @@ RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
   result.trace.extras =
-      (limiter_ ? report::kTraceLimiter : 0u) | (sensor_ ? report::kTraceSensor : 0u);
+      (limiter_ ? report::kTraceLimiter : 0u) | (sensor_ ? report::kTraceSensor : 0u) |
+      (setup_.rig.two_mass.active() ? report::kTraceLoad : 0u) |
+      (anchor_ ? report::kTraceAnchor : 0u);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
   result.diverged = end.diverged;

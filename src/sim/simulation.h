@@ -26,6 +26,7 @@
 #include "sim/rig.h"
 #include "sim/sensor.h"
 #include "sim/signal.h"
+#include "sim/spring.h"
 #include "util/enum_codec.h"
 
 namespace sliderlab::sim {
@@ -129,6 +130,7 @@ class Simulation {
   void control(report::TraceRow& row);
   std::optional<ActuatorLimiter> limiter_;
   std::optional<Sensor> sensor_;
+  std::optional<Spring> anchor_;  // the anchor spring's, for the trace's x_anchor
   Held held_;
 };
 
