@@ -124,8 +124,11 @@ void validate_servo(const Scenario& s, const Sources& sources) {
   if ((s.u_max || s.slew_rate) && s.observer_enabled)
     sources.require(s.compensation == sim::CompensationPlacement::command,
                     s.u_max ? "actuator.u_max" : "actuator.slew_rate",
-                    "the limit acts on u + F_hat at the command: needs observer.compensation = "
-                    "command");
+                    "not with observer.compensation = actuator: there F_hat joins after the "
+                    "delay, so the drive would limit u(t - Td) + F_hat(t), and the share of u "
+                    "it cut would be known only Td after the controller issued u, when the "
+                    "Smith predictors' windows already hold it; set observer.compensation = "
+                    "command (the limit on u + F_hat as issued)");
   const sim::SensorSpec& sensor = s.sensor;
   sources.require(sensor.resolution >= 0, "sensor.resolution", "must be >= 0");
   sources.require(sensor.noise >= 0, "sensor.noise", "must be >= 0");

@@ -42,6 +42,11 @@ TEST(ServoKeys, LimitsWithCompensationAtTheActuatorAreRefused) {
     ADD_FAILURE() << "accepted";
   } catch (const scenario::ScenarioError& e) {
     EXPECT_EQ(e.key(), "actuator.u_max");
+    // the message says why and what to set
+    const std::string what = e.what();
+    EXPECT_NE(what.find("known only Td after the controller issued u"), std::string::npos) << what;
+    EXPECT_NE(what.find("set observer.compensation = command"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
 }
 
