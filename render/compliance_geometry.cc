@@ -9,12 +9,15 @@ constexpr int kZigzags = 8;  // points of a drawn spring
 
 }  // namespace
 
-double compliance_link(const Props& props) { return 2.0 * props.slider_width; }
+double compliance_link(const Props& props) {
+  return 2.0 * props.slider_width;
+}
 
 Box slider_box(const Props& props, double x, const Color& color) {
   const double half_width = 0.5 * props.slider_width;
   const double half_depth = 0.5 * props.slider_depth;
-  return {{x - half_width, 0, -half_depth}, {x + half_width, props.slider_height, half_depth}, color};
+  return {
+      {x - half_width, 0, -half_depth}, {x + half_width, props.slider_height, half_depth}, color};
 }
 
 ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row,

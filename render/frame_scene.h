@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "render/compliance_geometry.h"
 #include "render/font.h"
 #include "render/frame_timeline.h"
 #include "render/render.h"
-#include "render/compliance_geometry.h"
 #include "render/scene_geometry.h"
 #include "render/scene_layout.h"
 #include "render/strip_chart.h"
@@ -27,9 +27,9 @@ namespace sliderlab::render {
 // One lane of one frame.
 struct LaneScene {
   std::string label;
-  report::TraceRow now;  // the lane's trace sampled at the frame's time
-  Box slider;            // at p
-  Box reference_ghost;   // at r_p, drawn as edges, slightly larger than the slider
+  report::TraceRow now;        // the lane's trace sampled at the frame's time
+  Box slider;                  // at p
+  Box reference_ghost;         // at r_p, drawn as edges, slightly larger than the slider
   ComplianceScene compliance;  // a load body, an anchor and their springs, when the rig has them
   // forces on the slider, stacked above it: the command as it reaches the body and the
   // friction on the body (-F: it opposes motion) and its estimate (-F̂)

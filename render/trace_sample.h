@@ -1,7 +1,8 @@
 // Reading a trace between its rows, as the README's "Outputs" defines a row: row k is the
 // state at t_k and the forces over [t_k, t_k + dt).
 //
-//   states (t, r_p, r_v, v_ref, p, v, p_motor, p_load, x_anchor): interpolated linearly between the rows around t
+//   states (t, r_p, r_v, v_ref, p, v; p_motor, p_load, x_anchor): interpolated linearly
+//     between the rows around t
 //   forces (u, u_delayed, F, F_hat, a_hat, d, F_comp): held from the row at or before t
 //
 // so a sample never shows a force the run did not apply (a ±6 N chatter reads ±6, never 0).

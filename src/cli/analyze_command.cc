@@ -76,7 +76,7 @@ struct LoopReport {
   std::optional<LoopModel> gain_loop;
   std::vector<std::string> gain_names;  // e.g. {"Pv"} or {"Pv", "Iv"}, one per gain
   std::vector<double> gains;
-  std::optional<control::CriticalGain> critical;  // of gain_loop
+  std::optional<control::CriticalGain> critical;    // of gain_loop
   std::optional<LoopAtCompliance> compliance = {};  // a two-mass rig's coupling (rigid model)
 };
 

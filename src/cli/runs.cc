@@ -257,8 +257,9 @@ std::string write_table(const fs::path& out, const std::string& stem,
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& benchmark = runs[i].benchmark;
     table.push_back({labels[i], runs[i].metrics,
-                     benchmark && benchmark->kind == kind ? sim::benchmark_cells(*benchmark)
-                                                          : std::vector<std::string>(extra.size())});
+                     benchmark && benchmark->kind == kind
+                         ? sim::benchmark_cells(*benchmark)
+                         : std::vector<std::string>(extra.size())});
   }
   util::write_file_atomically(out / (stem + ".csv"),
                               report::comparison_csv(label_columns, table, extra));

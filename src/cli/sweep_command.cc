@@ -132,8 +132,8 @@ report::Metrics traced_point(const scenario::Scenario& s, const fs::path& dir,
                              std::vector<std::string>& benchmark_cells) {
   Run run{"", s, {}, {}};
   write_run(run, dir, false);
-  benchmark_cells = run.benchmark ? sim::benchmark_cells(*run.benchmark)
-                                  : std::vector<std::string>{};
+  benchmark_cells =
+      run.benchmark ? sim::benchmark_cells(*run.benchmark) : std::vector<std::string>{};
   return run.metrics;
 }
 
@@ -154,8 +154,9 @@ void check_axes(const RunsOptions& options, const sweep::Grid& grid) {
   for (const sweep::Axis& axis : grid.axes()) {
     // the benchmark's kind names the CSV's columns, the same for every point
     if (axis.key == "benchmark.kind")
-      throw UsageError("command line: --grid: benchmark.kind names the sweep's columns and "
-                       "cannot be swept (sweep one kind per run)");
+      throw UsageError(
+          "command line: --grid: benchmark.kind names the sweep's columns and "
+          "cannot be swept (sweep one kind per run)");
     for (const std::string& value : axis.values) {
       scenario::LoadOptions load = load_options(options);
       load.overrides_source = "command line: --grid";

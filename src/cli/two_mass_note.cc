@@ -34,18 +34,22 @@ std::optional<TwoMassNote> two_mass_note(const scenario::Scenario& s) {
 }
 
 std::string two_mass_text(const TwoMassNote& n) {
-  return "two-mass rig: the designs assume one rigid body of M_m + M_l = " +
-         number(n.motor_mass) + " + " + number(n.load_mass) + " = " + number(n.rigid_mass) +
-         " kg (the encoder on the " + n.encoder + ");\n  the " + number(n.stiffness) +
+  return "two-mass rig: the designs assume one rigid body of M_m + M_l = " + number(n.motor_mass) +
+         " + " + number(n.load_mass) + " = " + number(n.rigid_mass) + " kg (the encoder on the " +
+         n.encoder + ");\n  the " + number(n.stiffness) +
          " N/m coupling they leave out has its anti-resonance at w_ar = sqrt(k/M_l) = " +
-         frequency(n.anti_resonance) + "\n  and resonance at w_r = sqrt(k (M_m + M_l)/(M_m M_l)) = " +
-         frequency(n.resonance) + ": the rigid model holds well below w_ar\n";
+         frequency(n.anti_resonance) +
+         "\n  and resonance at w_r = sqrt(k (M_m + M_l)/(M_m M_l)) = " + frequency(n.resonance) +
+         ": the rigid model holds well below w_ar\n";
 }
 
 nlohmann::json two_mass_json(const TwoMassNote& n) {
-  return {{"motor_mass", n.motor_mass},        {"load_mass", n.load_mass},
-          {"rigid_mass", n.rigid_mass},        {"stiffness", n.stiffness},
-          {"resonance_omega", n.resonance},    {"anti_resonance_omega", n.anti_resonance},
+  return {{"motor_mass", n.motor_mass},
+          {"load_mass", n.load_mass},
+          {"rigid_mass", n.rigid_mass},
+          {"stiffness", n.stiffness},
+          {"resonance_omega", n.resonance},
+          {"anti_resonance_omega", n.anti_resonance},
           {"encoder", n.encoder}};
 }
 
@@ -68,9 +72,9 @@ std::string loop_compliance_text(const LoopAtCompliance& at) {
 nlohmann::json loop_compliance_json(const LoopAtCompliance& at) {
   return {{"gain_at_anti_resonance", at.gain_at_anti_resonance},
           {"gain_at_resonance", at.gain_at_resonance},
-          {"crossover_over_anti_resonance",
-           std::isfinite(at.crossover_ratio) ? nlohmann::json(at.crossover_ratio)
-                                             : nlohmann::json(nullptr)}};
+          {"crossover_over_anti_resonance", std::isfinite(at.crossover_ratio)
+                                                ? nlohmann::json(at.crossover_ratio)
+                                                : nlohmann::json(nullptr)}};
 }
 
 }  // namespace sliderlab::cli

@@ -22,7 +22,7 @@ std::array<double TraceRow::*, kTraceColumns.size()> row_fields() {
 }
 
 std::array<double TraceRow::*, kTraceExtraColumns.size()> extra_fields() {
-  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas, &TraceRow::v_meas,
+  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas,  &TraceRow::v_meas,
           &TraceRow::p_motor,    &TraceRow::p_load,      &TraceRow::x_anchor};
 }
 

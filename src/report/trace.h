@@ -55,8 +55,8 @@ inline constexpr TraceExtras kTraceLimiter = 1;  // limiter_in, limiter_out
 inline constexpr TraceExtras kTraceSensor = 2;   // p_meas, v_meas
 inline constexpr TraceExtras kTraceLoad = 4;     // p_motor, p_load
 inline constexpr TraceExtras kTraceAnchor = 8;   // x_anchor
-inline constexpr std::array<TraceExtras, 4> kTraceGroups = {kTraceLimiter, kTraceSensor,
-                                                            kTraceLoad, kTraceAnchor};
+inline constexpr std::array<TraceExtras, 4> kTraceGroups = {kTraceLimiter, kTraceSensor, kTraceLoad,
+                                                            kTraceAnchor};
 inline constexpr std::array<std::string_view, 7> kTraceExtraColumns = {
     "limiter_in", "limiter_out", "p_meas", "v_meas", "p_motor", "p_load", "x_anchor"};
 // the group of each extra column

@@ -243,9 +243,10 @@ std::vector<Binding> make_bindings() {
                     "open_loop (the [drive] force)"));
   b.push_back(field("controller.mode", &Scenario::control_mode, "",
                     "position (both loops) | velocity (velocity loop only)"));
-  b.push_back(field("controller.model_mass", &Scenario::model_mass, "kg",
-                    "the controllers' and the observer's model of M (default: plant.mass, + load.mass on "
-                    "a two-mass rig)"));
+  b.push_back(
+      field("controller.model_mass", &Scenario::model_mass, "kg",
+            "the controllers' and the observer's model of M (default: plant.mass, + load.mass on "
+            "a two-mass rig)"));
   b.push_back(field("controller.model_delay", &Scenario::model_delay, "s",
                     "the controller's model of Td (default: plant.delay)"));
   b.push_back(field("controller.sample_time", &Scenario::sample_time, "s",

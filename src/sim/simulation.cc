@@ -128,10 +128,10 @@ class Collector : public report::TraceSink {
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
-  result.trace.extras =
-      (limiter_ ? report::kTraceLimiter : 0u) | (sensor_ ? report::kTraceSensor : 0u) |
-      (setup_.rig.two_mass.active() ? report::kTraceLoad : 0u) |
-      (anchor_ ? report::kTraceAnchor : 0u);
+  result.trace.extras = (limiter_ ? report::kTraceLimiter : 0u) |
+                        (sensor_ ? report::kTraceSensor : 0u) |
+                        (setup_.rig.two_mass.active() ? report::kTraceLoad : 0u) |
+                        (anchor_ ? report::kTraceAnchor : 0u);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
   result.diverged = end.diverged;

@@ -17,7 +17,9 @@ report::Metrics measured(const scenario::Scenario& s, report::TraceSink* rows) {
 
 }  // namespace
 
-report::Metrics measure_point(const scenario::Scenario& s) { return measured(s, nullptr); }
+report::Metrics measure_point(const scenario::Scenario& s) {
+  return measured(s, nullptr);
+}
 
 report::Metrics measure_point(const scenario::Scenario& s,
                               std::vector<std::string>& benchmark_cells) {

@@ -2,7 +2,8 @@
 //
 //   Scenario → [build, simulate] → rows → metrics on the signal the loop tracks
 //
-// With a benchmark set its quantities are measured from the same rows. No row is kept, so a sweep holds no trace at all, whatever the number of points
+// With a benchmark set its quantities are measured from the same rows. No row is kept, so a sweep
+// holds no trace at all, whatever the number of points
 // (--traces writes each point's trace through the run writer instead).
 #pragma once
 

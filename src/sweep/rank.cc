@@ -16,7 +16,9 @@ bool is_number_metric(const std::string& name) {
 }
 
 // a benchmark's quantity (sim/benchmark_quantities.h): a column only where one is set
-bool is_benchmark_column(const std::string& name) { return name.starts_with("benchmark_"); }
+bool is_benchmark_column(const std::string& name) {
+  return name.starts_with("benchmark_");
+}
 
 size_t position(const std::vector<std::string>& header, const std::string& name) {
   const auto at = std::find(header.begin(), header.end(), name);

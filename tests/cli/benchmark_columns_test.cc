@@ -39,9 +39,9 @@ class BenchmarkColumns : public testing::CommandTest {
 };
 
 TEST_F(BenchmarkColumns, CompareWritesEachCaseAsRunDoes) {
-  const auto r = sliderlab(std::string("compare ") + kStickSlip +
-                           " --cases=slow_pull,paper --no-plot -q --out '" +
-                           (dir_ / "cmp").string() + "'");
+  const auto r =
+      sliderlab(std::string("compare ") + kStickSlip +
+                " --cases=slow_pull,paper --no-plot -q --out '" + (dir_ / "cmp").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   run_benchmark("0.05", "slow");
   run_benchmark("0.1", "paper");
@@ -57,7 +57,8 @@ TEST_F(BenchmarkColumns, CompareWritesEachCaseAsRunDoes) {
               slow["benchmark"][quantity].get<double>())
         << quantity;
   }
-  EXPECT_EQ(cell(table, 1, "benchmark_slips"), std::to_string(slow["benchmark"]["slips"].get<int>()));
+  EXPECT_EQ(cell(table, 1, "benchmark_slips"),
+            std::to_string(slow["benchmark"]["slips"].get<int>()));
   EXPECT_NE(slurp(dir_ / "cmp/comparison.md").find("benchmark_period"), std::string::npos);
 }
 
@@ -90,9 +91,9 @@ TEST_F(BenchmarkColumns, SweepColumnEqualsRunAtThatPoint) {
                         shard + "/2")
                   .exit_code,
               0);
-  const auto merged = sliderlab("merge '" + (dir_ / "shard0").string() + "' '" +
-                                (dir_ / "shard1").string() + "' --no-plot --out '" +
-                                (dir_ / "merged").string() + "'");
+  const auto merged =
+      sliderlab("merge '" + (dir_ / "shard0").string() + "' '" + (dir_ / "shard1").string() +
+                "' --no-plot --out '" + (dir_ / "merged").string() + "'");
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   EXPECT_EQ(slurp(dir_ / "merged/sweep.csv"), slurp(csv));
   // ranked by a benchmark column; one the scenario lacks is refused before any point runs
@@ -106,15 +107,16 @@ TEST_F(BenchmarkColumns, SweepColumnEqualsRunAtThatPoint) {
 }
 
 TEST_F(BenchmarkColumns, WithoutABenchmarkTheTablesKeepTheirColumns) {
-  const auto r = sliderlab("sweep scenarios/thesis/4_1_step.ini --grid observer.k=5 "
-                           "--scenario.duration=1 --no-plot -q --out '" +
-                           (dir_ / "plain").string() + "'");
+  const auto r = sliderlab(
+      "sweep scenarios/thesis/4_1_step.ini --grid observer.k=5 "
+      "--scenario.duration=1 --no-plot -q --out '" +
+      (dir_ / "plain").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(sweep::CsvReader(dir_ / "plain/sweep.csv").header().size(),
             2 + sweep::metric_columns().size());
-  const auto swept = sliderlab(std::string("sweep ") + kStickSlip +
-                               " --grid benchmark.kind=breakaway -q --out '" +
-                               (dir_ / "kind").string() + "'");
+  const auto swept =
+      sliderlab(std::string("sweep ") + kStickSlip + " --grid benchmark.kind=breakaway -q --out '" +
+                (dir_ / "kind").string() + "'");
   EXPECT_EQ(swept.exit_code, 2);
   EXPECT_NE(swept.err.find("benchmark.kind"), std::string::npos) << swept.err;
 }

@@ -19,8 +19,8 @@ const std::string kTwoMass = "--scenario.rig=models/two_mass_rig.ini";
 
 TEST(TwoMassNote, FrequenciesAreTheAnalyticTwoMassValues) {
   // models/two_mass_rig.ini: 2 kg motor, 3 kg load, 2000 N/m
-  const auto s = testing::load_scenario(
-      "[scenario]\nrig = " + testing::kSourceDir + "/models/two_mass_rig.ini\n");
+  const auto s = testing::load_scenario("[scenario]\nrig = " + testing::kSourceDir +
+                                        "/models/two_mass_rig.ini\n");
   const auto note = cli::two_mass_note(s);
   ASSERT_TRUE(note);
   EXPECT_EQ(note->rigid_mass, 5.0);

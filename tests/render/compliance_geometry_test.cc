@@ -14,9 +14,13 @@
 namespace sliderlab::render {
 namespace {
 
-Props props() { return SceneLayout(1280, 720, 1, 0.0, 1.0).props(); }
+Props props() {
+  return SceneLayout(1280, 720, 1, 0.0, 1.0).props();
+}
 
-double length(const ComplianceScene::Spring& s) { return s.x1 - s.x0; }
+double length(const ComplianceScene::Spring& s) {
+  return s.x1 - s.x0;
+}
 
 TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   const Props p = props();
@@ -29,9 +33,9 @@ TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   EXPECT_FALSE(rest.anchor);
   ASSERT_EQ(rest.springs.size(), 1u);
   EXPECT_NEAR(0.5 * (rest.load->lo.x + rest.load->hi.x), 0.3 + link, 1e-12);
-  EXPECT_NEAR(rest.springs[0].x0, 0.3 + 0.5 * w, 1e-12);       // the motor's right face
-  EXPECT_NEAR(rest.springs[0].x1, rest.load->lo.x, 1e-12);      // the load's left face
-  EXPECT_NEAR(length(rest.springs[0]), link - w, 1e-12);        // rest length
+  EXPECT_NEAR(rest.springs[0].x0, 0.3 + 0.5 * w, 1e-12);    // the motor's right face
+  EXPECT_NEAR(rest.springs[0].x1, rest.load->lo.x, 1e-12);  // the load's left face
+  EXPECT_NEAR(length(rest.springs[0]), link - w, 1e-12);    // rest length
   row.p_load = 0.3 + 0.004;  // the load 4 mm ahead: the coupling stretched by 4 mm
   const ComplianceScene pulled = compliance_scene(p, row, report::kTraceLoad, row.p_motor);
   EXPECT_NEAR(length(pulled.springs[0]) - length(rest.springs[0]), 0.004, 1e-12);
@@ -93,10 +97,10 @@ TEST(ComplianceGeometry, RunsWriteThePositionsTheScenesAreDrawnFrom) {
   EXPECT_EQ(spring.trace.extras, report::kTraceAnchor);
   for (const auto& row : spring.trace.rows) ASSERT_NEAR(row.x_anchor, 0.1 * row.t, 1e-12);
   // a two-mass rig: p is the encoder's side, the motor here; the load moves after it
-  const auto two = testing::run_file("scenarios/thesis/4_1_step.ini",
-                                     {"--scenario.rig=" + testing::kSourceDir +
-                                          "/models/two_mass_rig.ini",
-                                      "--scenario.duration=2"});
+  const auto two =
+      testing::run_file("scenarios/thesis/4_1_step.ini",
+                        {"--scenario.rig=" + testing::kSourceDir + "/models/two_mass_rig.ini",
+                         "--scenario.duration=2"});
   EXPECT_EQ(two.trace.extras, report::kTraceLoad);
   for (const auto& row : two.trace.rows) ASSERT_EQ(row.p, row.p_motor);
   EXPECT_GT(two.trace.rows.back().p_load, 0.01);

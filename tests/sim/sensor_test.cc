@@ -174,14 +174,13 @@ TEST(Sensor, ObserverStartsFromTheFirstMeasuredVelocity) {
   EXPECT_NEAR(rows[1].a_hat, kInitialEstimate - g(rows[1].v_meas), 1e-12);
   EXPECT_NEAR(rows[1].F_hat, rows[1].a_hat, 1e-12);
   // a velocity read exactly (delayed with the position) starts the observer at 0.5 m/s
-  const auto exact = testing::run_file(
-      "scenarios/thesis/4_1_step.ini",
-      {"--initial.velocity=0.5", "--observer.initial_estimate=3", "--sensor.resolution=1e-6",
-       "--scenario.duration=0.01"});
+  const auto exact = testing::run_file("scenarios/thesis/4_1_step.ini",
+                                       {"--initial.velocity=0.5", "--observer.initial_estimate=3",
+                                        "--sensor.resolution=1e-6", "--scenario.duration=0.01"});
   EXPECT_EQ(exact.trace.rows[0].v_meas, 0.5);
   EXPECT_EQ(exact.trace.rows[0].F_hat, kInitialEstimate);
-  EXPECT_NEAR(exact.trace.rows[1].a_hat,
-              kInitialEstimate + g(0.5) - g(exact.trace.rows[1].v_meas), 1e-12);
+  EXPECT_NEAR(exact.trace.rows[1].a_hat, kInitialEstimate + g(0.5) - g(exact.trace.rows[1].v_meas),
+              1e-12);
 }
 
 }  // namespace
