@@ -18,11 +18,14 @@ Simulation::Simulation(SimulationSetup setup)
                                std::move(setup_.load_friction));
   ticks_total_ = planned_ticks(setup_.duration, setup_.rig.dt);
   setup_.controller->reset();
-  if (setup_.observer) setup_.observer->reset(rig_->velocity());
+  // with a sensor the observer starts from the sensor's first reading (control(), tick 0):
+  // it sees only measured signals
+  if (setup_.observer && !setup_.sensor.enabled()) setup_.observer->reset(rig_->velocity());
   if (setup_.actuator.enabled())
     limiter_.emplace(setup_.actuator, setup_.rig.dt * setup_.sample_ratio);
   if (setup_.sensor.enabled())
     sensor_.emplace(setup_.sensor, setup_.rig.dt, setup_.rig.dt * setup_.sample_ratio);
+  if (setup_.rig.spring.active()) anchor_.emplace(setup_.rig.spring);
 }
 
 long Simulation::planned_ticks(double duration, double dt) {
@@ -45,6 +48,11 @@ bool Simulation::tick(report::TraceSink& sink) {
   row.r_p = setup_.position_reference(t);
   row.r_v = setup_.velocity_reference(t);
   row.d = setup_.disturbance(t);
+  if (setup_.rig.two_mass.active()) {
+    row.p_motor = rig_->motor_position();
+    row.p_load = rig_->load_position();
+  }
+  if (anchor_) row.x_anchor = anchor_->anchor(t) + setup_.rig.spring.rest_length;
 
   control(row);
   const double f_hat = row.F_hat;
@@ -120,8 +128,10 @@ class Collector : public report::TraceSink {
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
-  result.trace.extras =
-      (limiter_ ? report::kTraceLimiter : 0u) | (sensor_ ? report::kTraceSensor : 0u);
+  result.trace.extras = (limiter_ ? report::kTraceLimiter : 0u) |
+                        (sensor_ ? report::kTraceSensor : 0u) |
+                        (setup_.rig.two_mass.active() ? report::kTraceLoad : 0u) |
+                        (anchor_ ? report::kTraceAnchor : 0u);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
   result.diverged = end.diverged;
