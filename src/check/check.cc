@@ -220,7 +220,7 @@ PreparedCheck prepare_check(const fs::path& scenario_file, const CheckOptions& o
       throw scenario::ScenarioError(where + ": " + e.what());
     }
     if (const auto unknown = unknown_name(names, scope))
-      throw scenario::ScenarioError(where + ": " + *unknown + " (cases: " + set.names() + ")");
+      throw scenario::ScenarioError(where + ": " + *unknown);
     const bool runs = std::all_of(names.begin(), names.end(), [&](const std::string& n) {
       const std::string first = first_word(n);
       const bool own =

@@ -138,7 +138,8 @@ std::optional<std::string> name_problem(const std::string& name, const ClaimScop
   }
   if (import != scope.imports.end()) return "'" + name + "' is not IMPORT.CASE.METRIC";
   if (sweep) return "'" + name + "' is not SWEEP.METRIC.STAT";
-  if (w.size() == 2) return "unknown case '" + w[0] + "'" + in;
+  if (w.size() == 2)
+    return "unknown case '" + w[0] + "'" + in + " (cases: " + joined(scope.cases) + ")";
   if (w.size() == 3) return "unknown import or sweep '" + w[0] + "'" + in;
   return "'" + name + "' is not CASE.METRIC";
 }

@@ -92,9 +92,7 @@ TEST_F(Check, AClaimNamingAnUnknownCaseOrMetricIsOneLineNamingFileClaimAndName) 
                              ": claim 'c': expr: unknown case 'of' in 'of.iae' (cases: "
                              "off, on)");
   const fs::path b = write("b.ini", kHead + kCases + claim("c", "off.iea < on.iae", "holds"));
-  EXPECT_EQ(error_of(b), b.string() +
-                             ": claim 'c': expr: unknown metric 'iea' in 'off.iea' "
-                             "(cases: off, on)");
+  EXPECT_EQ(error_of(b), b.string() + ": claim 'c': expr: unknown metric 'iea' in 'off.iea'");
   const fs::path d = write("d.ini", kHead + kCases + claim("c", "off.iae <", "holds"));
   EXPECT_EQ(error_of(d).rfind(d.string() + ": claim 'c': expr: 'off.iae <': ", 0), 0u)
       << error_of(d);
@@ -179,13 +177,12 @@ TEST_F(Check, ABadImportIsOneLineNamingFileSectionAndKeyBeforeAnythingRuns) {
                          claim("c", "there.plane.iae < 1", "holds"));
   EXPECT_EQ(error_of(unknown), unknown.string() +
                                    ": claim 'c': expr: unknown case 'plane' of import 'there' in "
-                                   "'there.plane.iae' (cases: plain) (cases: off, on)");
+                                   "'there.plane.iae' (cases: plain)");
   const fs::path short_name =
       write("n.ini", kHead + kCases + "[import there]\nfile = sub/other.ini\n" +
                          claim("c", "there.iae < 1", "holds"));
-  EXPECT_EQ(error_of(short_name), short_name.string() +
-                                      ": claim 'c': expr: 'there.iae' is not IMPORT.CASE.METRIC "
-                                      "(cases: off, on)");
+  EXPECT_EQ(error_of(short_name),
+            short_name.string() + ": claim 'c': expr: 'there.iae' is not IMPORT.CASE.METRIC");
 }
 
 TEST_F(Check, ASweepsPointsAreMeasuredOnTheirOwnAndReadWhole) {
@@ -227,7 +224,7 @@ TEST_F(Check, ABadSweepIsOneLineNamingFileSectionAndKey) {
   EXPECT_EQ(with("d.ini", "[sweep k]\ngrid = observer.k=1,2\n", "k.iae.median > 0"),
             (dir_ / "d.ini").string() +
                 ": claim 'c': expr: unknown statistic 'median' in 'k.iae.median' (min, max, "
-                "mean, count, increasing, decreasing, reversals, monotone) (cases: off, on)");
+                "mean, count, increasing, decreasing, reversals, monotone)");
   EXPECT_NE(with("e.ini", "[sweep k]\ngrid = observer.k=1,abc\n").find("sweep 'k'"),
             std::string::npos);
 }

@@ -76,7 +76,8 @@ TEST(Claim, NamesAreListedInFirstUseOrderAndUnknownOnesNamed) {
   EXPECT_EQ(check::claim_names("b.iae < 0.5 * a.iae + b.iae"),
             (std::vector<std::string>{"b.iae", "a.iae"}));
   const std::vector<std::string> cases = {"a", "b"};
-  EXPECT_EQ(check::unknown_name({"a.iae", "c.iae"}, cases), "unknown case 'c' in 'c.iae'");
+  EXPECT_EQ(check::unknown_name({"a.iae", "c.iae"}, cases),
+            "unknown case 'c' in 'c.iae' (cases: a, b)");
   EXPECT_EQ(check::unknown_name({"a.iea"}, cases), "unknown metric 'iea' in 'a.iea'");
   EXPECT_EQ(check::unknown_name({"iae"}, cases), "'iae' is not CASE.METRIC");
   EXPECT_FALSE(check::unknown_name({"a.iae", "b.diverged"}, cases));
