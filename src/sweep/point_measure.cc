@@ -28,7 +28,7 @@ report::Metrics measure_point(const scenario::Scenario& s,
     return measure_point(s);
   }
   sim::BenchmarkWatch watch(s.benchmark, s.spring_with_anchor(), s.dt);
-  const report::Metrics metrics = measured(s, &watch);
+  report::Metrics metrics = measured(s, &watch);
   benchmark_cells = sim::benchmark_cells(watch.quantities());
   return metrics;
 }
