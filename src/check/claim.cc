@@ -3,6 +3,8 @@
 #include <muParser.h>
 
 #include <algorithm>
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/split.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -95,13 +97,7 @@ void bind(ClaimParser& p, const std::map<std::string, double>& values) {
 
 std::vector<std::string> words_of(const std::string& name) {
   std::vector<std::string> words;
-  size_t start = 0;
-  while (true) {
-    const size_t dot = name.find('.', start);
-    words.push_back(name.substr(start, dot - start));
-    if (dot == std::string::npos) return words;
-    start = dot + 1;
-  }
+  return boost::algorithm::split(words, name, boost::is_any_of("."));
 }
 
 bool among(const std::vector<std::string>& list, const std::string& word) {
