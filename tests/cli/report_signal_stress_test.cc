@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "cli/cli_support.h"
+#include "process_table.h"
 
 namespace sliderlab {
 namespace {
@@ -31,24 +32,10 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+using testing::processes_naming;
 
 constexpr int kSpread = 6;
 constexpr auto kGrace = 10s;  // a stop is honoured within this, or it counts as not
-
-// the command lines of the processes naming `token`, but this test
-std::vector<std::string> processes_naming(const std::string& token) {
-  std::vector<std::string> found;
-  for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string line = testing::slurp(entry.path() / "cmdline");
-    for (char& c : line)
-      if (c == '\0') c = ' ';
-    if (line.find(token) != std::string::npos && std::stoi(name) != ::getpid())
-      found.push_back(name + ": " + line);
-  }
-  return found;
-}
 
 // the exit status, or -1 when the process was still running at `until` (then killed)
 int wait_until(pid_t pid, Clock::time_point until) {

@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "process_table.h"
 
 extern char** environ;
 
@@ -26,47 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+using testing::children_named;
+using testing::processes_naming;
 
 const std::string kScenario = SLIDERLAB_SOURCE_DIR + "/scenarios/thesis/4_1_step.ini";
-
-// the command lines of every process whose command line mentions `token`
-std::vector<std::string> processes_mentioning(const std::string& token) {
-  std::vector<std::string> found;
-  for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(entry.path() / "cmdline", std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::string line = text.str();
-    for (char& c : line)
-      if (c == '\0') c = ' ';
-    if (line.find(token) != std::string::npos && std::stoi(name) != getpid())
-      found.push_back(name + ": " + line);
-  }
-  return found;
-}
-
-// the pids of parent's children whose program name (comm) is `program`
-std::vector<pid_t> children_named(pid_t parent, const std::string& program) {
-  std::vector<pid_t> found;
-  for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(entry.path() / "stat");
-    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // "pid (comm) state ppid ...": comm may hold spaces, so read around its parentheses
-    const size_t open = stat.find('('), close = stat.rfind(')');
-    if (open == std::string::npos || close == std::string::npos) continue;
-    std::istringstream rest(stat.substr(close + 1));
-    std::string state;
-    pid_t ppid = 0;
-    rest >> state >> ppid;
-    if (ppid == parent && stat.substr(open + 1, close - open - 1) == program)
-      found.push_back(std::stoi(name));
-  }
-  return found;
-}
 
 bool any_path_holds(const fs::path& root, const std::string& part) {
   if (!fs::exists(root)) return false;
@@ -84,7 +47,15 @@ class SignalExit : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  // a test that failed half-way leaves no run behind to disturb the next one
+  void TearDown() override {
+    for (const pid_t pid : started_)
+      if (::waitpid(pid, nullptr, WNOHANG) == 0) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, nullptr, 0);
+      }
+    fs::remove_all(dir_);
+  }
 
   pid_t start(const std::vector<std::string>& words) {
     std::vector<std::string> argv = {SLIDERLAB_BINARY};
@@ -101,6 +72,7 @@ class SignalExit : public ::testing::Test {
     pid_t pid = -1;
     EXPECT_EQ(posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
+    started_.push_back(pid);
     return pid;
   }
 
@@ -135,7 +107,7 @@ class SignalExit : public ::testing::Test {
   // a child of the command with `program` in its command line and our folder in it
   std::function<bool()> child_running(const std::string& program) const {
     return [this, program] {
-      for (const std::string& p : processes_mentioning(dir_.string()))
+      for (const std::string& p : processes_naming(dir_.string()))
         if (p.find(program) != std::string::npos) return true;
       return false;
     };
@@ -144,7 +116,7 @@ class SignalExit : public ::testing::Test {
   void expect_nothing_left(const fs::path& out) {
     EXPECT_FALSE(fs::exists(out)) << out << " should be as before: absent";
     EXPECT_FALSE(any_path_holds(dir_, ".partial")) << "a temporary is left";
-    for (const std::string& p : processes_mentioning(dir_.string()))
+    for (const std::string& p : processes_naming(dir_.string()))
       ADD_FAILURE() << "still running: " << p;
     std::ifstream err(dir_ / "stderr.txt");
     std::string line;
@@ -153,6 +125,7 @@ class SignalExit : public ::testing::Test {
   }
 
   fs::path dir_;
+  std::vector<pid_t> started_;
 };
 
 TEST_F(SignalExit, SigintStopsARunAtTheNextTick) {
