@@ -99,25 +99,25 @@ PreparedSweep prepare_sweep(const fs::path& scenario_file, const scenario::Sweep
                             const scenario::LoadOptions& base) {
   const std::string where = scenario_file.string() + ": sweep '" + s.name + "'";
   PreparedSweep prepared{s, {}, {}, {}, {}};
+  const sweep::GridSource source = sweep::GridSource::in_file(where + ": grid");
   std::vector<sweep::Axis> axes;
+  if (s.grid.size() > 2)
+    throw scenario::ScenarioError(where, "grid",
+                                  "one or two axes, not " + std::to_string(s.grid.size()));
   try {
-    if (s.grid.size() > 2)
-      throw sweep::SweepInputError("one or two axes, not " + std::to_string(s.grid.size()));
-    for (const std::string& word : s.grid) axes.push_back(sweep::parse_axis(word));
-    const sweep::Grid grid(axes, false);
+    for (const std::string& word : s.grid)
+      axes.push_back(sweep::parse_axis(word, kMaxCheckSweepPoints, source));
+    const sweep::Grid grid(axes, false, source);
     if (grid.size() > kMaxCheckSweepPoints)
-      throw sweep::SweepInputError(std::to_string(grid.size()) +
-                                   " points; a [sweep] runs at most " +
-                                   std::to_string(kMaxCheckSweepPoints));
+      throw scenario::ScenarioError(where, "grid",
+                                    std::to_string(grid.size()) +
+                                        " points; a [sweep] runs at most " +
+                                        std::to_string(kMaxCheckSweepPoints));
     prepared.keys = grid.keys();
     for (const sweep::Axis& a : grid.axes()) prepared.axis_lengths.push_back(a.values.size());
     for (size_t i = 0; i < grid.size(); ++i) prepared.values.push_back(grid.point(i));
   } catch (const sweep::SweepInputError& e) {
-    // the grid's words are the file's here, not the command line's
-    std::string why = e.what();
-    for (const char* prefix : {"command line: --grid: ", "command line: "})
-      if (why.rfind(prefix, 0) == 0) why.erase(0, std::string(prefix).size());
-    throw scenario::ScenarioError(where, "grid", why);
+    throw scenario::ScenarioError(e.what());
   }
   for (const auto& [key, value] : s.keys)
     if (std::find(prepared.keys.begin(), prepared.keys.end(), key) != prepared.keys.end())

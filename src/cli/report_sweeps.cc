@@ -31,13 +31,14 @@ bool is_plain_name(const std::string& name) {
 void check_grid(ReportSweep& sweep, const std::string& where) {
   if (sweep.grid.empty() || sweep.grid.size() > 2)
     throw UsageError(where + ": grid: one or two axes, not " + std::to_string(sweep.grid.size()));
+  const sweep::GridSource source = sweep::GridSource::in_file(where + ": grid");
   std::vector<sweep::Axis> axes;
   try {
     for (const std::string& word : sweep.grid)
-      axes.push_back(sweep::parse_axis(word, kMaxReportSweepPoints));
-    sweep.points = sweep::Grid(std::move(axes), false).size();
+      axes.push_back(sweep::parse_axis(word, kMaxReportSweepPoints, source));
+    sweep.points = sweep::Grid(std::move(axes), false, source).size();
   } catch (const sweep::SweepInputError& e) {
-    throw UsageError(where + ": grid: " + e.what());
+    throw UsageError(e.what());
   }
   if (sweep.points > kMaxReportSweepPoints)
     throw UsageError(where + ": grid: " + std::to_string(sweep.points) +

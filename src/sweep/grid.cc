@@ -12,8 +12,9 @@
 namespace sliderlab::sweep {
 namespace {
 
-[[noreturn]] void bad_word(const std::string& word, const std::string& why) {
-  throw SweepInputError("command line: --grid: '" + word + "': " + why);
+[[noreturn]] void bad_word(const GridSource& source, const std::string& word,
+                           const std::string& why) {
+  throw SweepInputError(source.where + ": '" + word + "': " + why);
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -27,11 +28,11 @@ std::vector<std::string> split(const std::string& text, char separator) {
   }
 }
 
-double number(const std::string& word, const std::string& text) {
+double number(const GridSource& source, const std::string& word, const std::string& text) {
   char* end = nullptr;
   const double x = text.empty() ? 0 : std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(x))
-    bad_word(word, "'" + text + "' is not a number");
+    bad_word(source, word, "'" + text + "' is not a number");
   return x;
 }
 
@@ -43,17 +44,19 @@ std::string rounded(double x) {
 }
 
 // START:STOP:N, evenly spaced in x or, for log, in log10 x
-std::vector<std::string> range(const std::string& word, const std::vector<std::string>& parts,
-                               bool log, size_t max_values) {
-  const double start = number(word, parts[0]);
-  const double stop = number(word, parts[1]);
-  const double n = number(word, parts[2]);
-  if (n < 1 || n != std::floor(n)) bad_word(word, "N must be a whole number >= 1");
+std::vector<std::string> range(const GridSource& source, const std::string& word,
+                               const std::vector<std::string>& parts, bool log, size_t max_values) {
+  const double start = number(source, word, parts[0]);
+  const double stop = number(source, word, parts[1]);
+  const double n = number(source, word, parts[2]);
+  if (n < 1 || n != std::floor(n)) bad_word(source, word, "N must be a whole number >= 1");
   if (n > double(max_values))
-    bad_word(word, "N over the limit of " + std::to_string(max_values) +
-                       " points (add --force to run more)");
-  if (n == 1 && start != stop) bad_word(word, "one value needs START = STOP");
-  if (log && (start <= 0 || stop <= 0)) bad_word(word, "a log range needs START and STOP > 0");
+    bad_word(
+        source, word,
+        "N over the limit of " + std::to_string(max_values) + " points" + source.over_limit_hint);
+  if (n == 1 && start != stop) bad_word(source, word, "one value needs START = STOP");
+  if (log && (start <= 0 || stop <= 0))
+    bad_word(source, word, "a log range needs START and STOP > 0");
   const double from = log ? std::log10(start) : start;
   const double to = log ? std::log10(stop) : stop;
   const auto count = static_cast<size_t>(n);
@@ -68,36 +71,37 @@ std::vector<std::string> range(const std::string& word, const std::vector<std::s
 
 }  // namespace
 
-Axis parse_axis(const std::string& word, size_t max_values) {
+Axis parse_axis(const std::string& word, size_t max_values, const GridSource& source) {
   const size_t equals = word.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == word.size())
-    bad_word(word, "not KEY=V1,V2,..., KEY=START:STOP:N or KEY=log:START:STOP:N");
+    bad_word(source, word, "not KEY=V1,V2,..., KEY=START:STOP:N or KEY=log:START:STOP:N");
   Axis axis{word.substr(0, equals), {}};
   const std::string spec = word.substr(equals + 1);
   if (spec.find(':') == std::string::npos) {
     axis.values = split(spec, ',');
     for (const std::string& value : axis.values)
-      if (value.empty()) bad_word(word, "an empty value");
+      if (value.empty()) bad_word(source, word, "an empty value");
     return axis;
   }
   std::vector<std::string> parts = split(spec, ':');
   const bool log = parts.front() == "log";
   if (log) parts.erase(parts.begin());
-  if (parts.size() != 3) bad_word(word, "a range is START:STOP:N or log:START:STOP:N");
-  axis.values = range(word, parts, log, max_values);
+  if (parts.size() != 3) bad_word(source, word, "a range is START:STOP:N or log:START:STOP:N");
+  axis.values = range(source, word, parts, log, max_values);
   return axis;
 }
 
-Grid::Grid(std::vector<Axis> axes, bool zip) : axes_(std::move(axes)), zip_(zip), size_(1) {
-  if (axes_.empty()) throw SweepInputError("command line: --grid: at least one axis is needed");
+Grid::Grid(std::vector<Axis> axes, bool zip, const GridSource& source)
+    : axes_(std::move(axes)), zip_(zip), size_(1) {
+  if (axes_.empty()) throw SweepInputError(source.where + ": at least one axis is needed");
   std::set<std::string> seen;
   for (const Axis& axis : axes_)
     if (!seen.insert(axis.key).second)
-      throw SweepInputError("command line: --grid: key '" + axis.key + "' given twice");
+      throw SweepInputError(source.where + ": key '" + axis.key + "' given twice");
   if (zip_) {
     for (const Axis& axis : axes_)
       if (axis.values.size() != axes_.front().values.size())
-        throw SweepInputError("command line: --zip: axes " + axes_.front().key + " (" +
+        throw SweepInputError(source.where + ": zipped axes " + axes_.front().key + " (" +
                               std::to_string(axes_.front().values.size()) + " values) and " +
                               axis.key + " (" + std::to_string(axis.values.size()) +
                               " values) differ in length");

@@ -25,16 +25,25 @@ struct Axis {
 // The default largest grid a sweep runs without --force.
 inline constexpr std::size_t kPointLimit = 100000;
 
-// Throws SweepInputError naming the word: no '=', an empty key or value, a range with
-// N < 1 or N = 1 and START != STOP, a non-number, a log range with a bound <= 0, or a
-// range of more than max_values values (refused before they are made).
-Axis parse_axis(const std::string& word, std::size_t max_values = kPointLimit);
+// Where a grid's words were written, for its errors: the command line's --grid (the
+// default, whose limits --force lifts) or a file's section.
+struct GridSource {
+  std::string where = "command line: --grid";  // an error reads "WHERE: 'WORD': why"
+  std::string over_limit_hint = " (add --force to run more)";
+  static GridSource in_file(std::string where) { return {std::move(where), ""}; }
+};
+
+// Throws SweepInputError naming the source and the word: no '=', an empty key or value,
+// a range with N < 1 or N = 1 and START != STOP, a non-number, a log range with a bound
+// <= 0, or a range of more than max_values values (refused before they are made).
+Axis parse_axis(const std::string& word, std::size_t max_values = kPointLimit,
+                const GridSource& source = {});
 
 class Grid {
  public:
-  // Throws SweepInputError for no axes, a key given twice or, zipped, axes of unequal
-  // length.
-  Grid(std::vector<Axis> axes, bool zip);
+  // Throws SweepInputError naming the source for no axes, a key given twice or, zipped,
+  // axes of unequal length.
+  Grid(std::vector<Axis> axes, bool zip, const GridSource& source = {});
 
   const std::vector<Axis>& axes() const { return axes_; }
   bool zipped() const { return zip_; }
@@ -42,7 +51,8 @@ class Grid {
   std::vector<std::string> keys() const;
   // the key values of point index, one per axis
   std::vector<std::string> point(std::size_t index) const;
-  // Throws SweepInputError unless size() <= limit or force.
+  // Throws SweepInputError naming the command line's --grid unless size() <= limit or
+  // force.
   void check_limit(std::size_t limit, bool force) const;
 
  private:

@@ -73,6 +73,11 @@ Manifest read_manifest(const std::filesystem::path& path) {
           {axis.at("key").get<std::string>(), axis.at("values").get<std::vector<std::string>>()});
     m.zip = j.at("grid").at("zip").get<bool>();
     m.total = j.at("grid").at("points").get<size_t>();
+    // a hand-edited grid is refused here, naming this file, not where it is first used
+    const Grid grid(m.axes, m.zip, GridSource::in_file("grid"));
+    if (grid.size() != m.total)
+      throw SweepInputError("grid: " + std::to_string(m.total) + " points stated, " +
+                            std::to_string(grid.size()) + " in its axes");
     m.shard = {j.at("shard").at("index").get<size_t>(), j.at("shard").at("count").get<size_t>()};
     if (m.shard.count == 0 || m.shard.index >= m.shard.count)
       throw SweepInputError("shard " + m.shard.text() + " is not I/N with 0 <= I < N");

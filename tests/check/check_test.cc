@@ -227,6 +227,12 @@ TEST_F(Check, ABadSweepIsOneLineNamingFileSectionAndKey) {
                 "mean, count, increasing, decreasing, reversals, monotone)");
   EXPECT_NE(with("e.ini", "[sweep k]\ngrid = observer.k=1,abc\n").find("sweep 'k'"),
             std::string::npos);
+  // a range too long for a [sweep] is refused before its values are made, as the file's
+  EXPECT_EQ(with("f.ini", "[sweep k]\ngrid = observer.k=1:2:1000000000\n"),
+            (dir_ / "f.ini").string() +
+                ": sweep 'k': grid: 'observer.k=1:2:1000000000': N over the limit of 64 points");
+  EXPECT_EQ(with("g.ini", "[sweep k]\ngrid = observer.k=1,2\ngrid = observer.k=3\n"),
+            (dir_ / "g.ini").string() + ": sweep 'k': grid: key 'observer.k' given twice");
 }
 
 TEST_F(Check, AFolderStandsForItsScenarioFilesInNaturalOrder) {

@@ -33,6 +33,9 @@ TEST(ReportSweeps, RefusesWithFileLineAndKey) {
       ADD_FAILURE() << "accepted: " << text;
     } catch (const UsageError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      // the words are the file's: the command line is not blamed, nor --force suggested
+      EXPECT_EQ(std::string(e.what()).find("command line"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("--force"), std::string::npos) << e.what();
     }
   };
   refused("title = x\n", "f.cfg:1: a key before");
@@ -43,7 +46,12 @@ TEST(ReportSweeps, RefusesWithFileLineAndKey) {
   refused("[a.ini k]\njust words\n", "f.cfg:2: expected key = value");
   refused("[a.ini k]\ntitle = t\n", "f.cfg:1: grid: one or two axes, not 0");
   refused("[a.ini k]\ngrid = a.b=1\ngrid = c.d=1\ngrid = e.f=1\n", "one or two axes, not 3");
-  refused("[a.ini k]\ngrid = observer.k\n", "f.cfg:1: grid:");
+  // the file's words are named as the file's: no "command line", no --force to suggest
+  refused("[a.ini k]\ngrid = observer.k\n",
+          "f.cfg:1: grid: 'observer.k': not KEY=V1,V2,..., KEY=START:STOP:N or "
+          "KEY=log:START:STOP:N");
+  refused("[a.ini k]\ngrid = observer.k=1:2:401\n",
+          "f.cfg:1: grid: 'observer.k=1:2:401': N over the limit of 400 points");
   refused("[a.ini k]\ngrid = observer.k=1:2:21\ngrid = observer.mu=1:2:20\n",
           "420 points; a report sweep runs at most 400");
   refused("[a.ini k]\ngrid = observer.k=1:2:401\n", "grid:");

@@ -77,5 +77,30 @@ TEST(Manifest, AMissingOrForeignFileIsBadInput) {
   fs::remove(path);
 }
 
+// a grid edited by hand is refused where it is read, naming the file and what is wrong
+TEST(Manifest, AnEditedGridIsRefusedNamingTheFile) {
+  const fs::path path = fs::temp_directory_path() /
+                        ("sliderlab_manifest_grid_" + std::to_string(::getpid()) + ".json");
+  const auto error_of = [&](const Manifest& m) {
+    std::ofstream(path) << manifest_json(m);
+    try {
+      read_manifest(path);
+    } catch (const SweepInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  Manifest twice = example();
+  twice.axes[1].key = "observer.k";
+  EXPECT_EQ(error_of(twice), path.string() + ": grid: key 'observer.k' given twice");
+  Manifest miscounted = example();
+  miscounted.total = 7;
+  EXPECT_EQ(error_of(miscounted), path.string() + ": grid: 7 points stated, 6 in its axes");
+  Manifest none = example();
+  none.axes.clear();
+  EXPECT_EQ(error_of(none), path.string() + ": grid: at least one axis is needed");
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace sliderlab::sweep
