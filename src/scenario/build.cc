@@ -185,10 +185,7 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
 }
 
 report::TraceExtras trace_extras(const Scenario& s) {
-  const bool limited = s.u_max || s.slew_rate;
-  return (limited ? report::kTraceLimiter : 0u) | (s.sensor.enabled() ? report::kTraceSensor : 0u) |
-         (s.two_mass_rig() ? report::kTraceLoad : 0u) |
-         (s.spring.active() ? report::kTraceAnchor : 0u);
+  return sim::Simulation::trace_extras(build_simulation(s));
 }
 
 int Scenario::sample_ratio() const {

@@ -32,6 +32,13 @@ long Simulation::planned_ticks(double duration, double dt) {
   return std::lround(duration / dt);
 }
 
+report::TraceExtras Simulation::trace_extras(const SimulationSetup& setup) {
+  return (setup.actuator.enabled() ? report::kTraceLimiter : 0u) |
+         (setup.sensor.enabled() ? report::kTraceSensor : 0u) |
+         (setup.rig.two_mass.active() ? report::kTraceLoad : 0u) |
+         (setup.rig.spring.active() ? report::kTraceAnchor : 0u);
+}
+
 double Simulation::final_reference(report::TrackedSignal tracked) const {
   const double t = static_cast<double>(ticks_total_ - 1) * setup_.rig.dt;
   return tracked == report::TrackedSignal::position ? setup_.position_reference(t)
@@ -128,10 +135,7 @@ class Collector : public report::TraceSink {
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
-  result.trace.extras = (limiter_ ? report::kTraceLimiter : 0u) |
-                        (sensor_ ? report::kTraceSensor : 0u) |
-                        (setup_.rig.two_mass.active() ? report::kTraceLoad : 0u) |
-                        (anchor_ ? report::kTraceAnchor : 0u);
+  result.trace.extras = trace_extras(setup_);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
   result.diverged = end.diverged;

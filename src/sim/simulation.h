@@ -107,6 +107,8 @@ class Simulation {
   double final_reference(report::TrackedSignal tracked) const;
   // rows of a run of duration s at step dt s
   static long planned_ticks(double duration, double dt);
+  // the trace's optional column groups the setup's servo parts add (none by default)
+  static report::TraceExtras trace_extras(const SimulationSetup& setup);
 
  private:
   SimulationSetup setup_;
