@@ -98,7 +98,7 @@ std::vector<ImportedFile> imported_files(const fs::path& scenario_file,
 PreparedSweep prepare_sweep(const fs::path& scenario_file, const scenario::SweepSection& s,
                             const scenario::LoadOptions& base) {
   const std::string where = scenario_file.string() + ": sweep '" + s.name + "'";
-  PreparedSweep prepared{s, {}, {}, {}, {}};
+  PreparedSweep prepared{s, {}, {}, {}, {}, {}};
   const sweep::GridSource source = sweep::GridSource::in_file(where + ": grid");
   std::vector<sweep::Axis> axes;
   if (s.grid.size() > 2)
@@ -140,7 +140,9 @@ size_t sweep_jobs() {
 }
 
 SweepResult run_sweep(const PreparedSweep& s, const CheckOptions& options) {
-  SweepResult result{s.section.name, s.section.meaning, s.section.figure, s.keys, s.values, {}};
+  SweepResult result{
+      s.section.name, s.section.meaning, s.section.figure, s.keys, s.axis_lengths, s.values, {},
+      s.metrics_read};
   result.metrics.resize(s.points.size());
   sweep::run_rows(
       0, s.points.size(), {.jobs = sweep_jobs()},
@@ -253,10 +255,18 @@ PreparedCheck prepare_check(const fs::path& scenario_file, const CheckOptions& o
       prepared.cases.push_back(
           {label, c, scenario::load(i.path, scenario::with_case(load, c)), i.path});
     }
-  for (const scenario::SweepSection& s : sections.sweeps)
-    if (std::any_of(named.begin(), named.end(),
-                    [&](const std::string& n) { return first_word(n) == s.name; }))
-      prepared.sweeps.push_back(prepare_sweep(scenario_file, s, load));
+  for (const scenario::SweepSection& s : sections.sweeps) {
+    std::vector<std::string> metrics;  // "SWEEP.METRIC" names read METRIC of the sweep
+    for (const std::string& n : named)
+      if (first_word(n) == s.name && n.size() > s.name.size() + 1) {
+        const std::string metric = n.substr(s.name.size() + 1);
+        if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end())
+          metrics.push_back(metric);
+      }
+    if (metrics.empty()) continue;
+    prepared.sweeps.push_back(prepare_sweep(scenario_file, s, load));
+    prepared.sweeps.back().metrics_read = std::move(metrics);
+  }
   // designs and friction laws are checked before anything runs
   for (const PreparedCase& c : prepared.cases) scenario::build_simulation(c.scenario);
   for (const PreparedSweep& s : prepared.sweeps)

@@ -48,8 +48,10 @@ struct CaseResult {
 struct SweepResult {
   std::string name, meaning, figure;
   std::vector<std::string> keys;                 // the grid's keys
+  std::vector<std::size_t> axis_lengths;         // values per key; the first axis slowest
   std::vector<std::vector<std::string>> values;  // each point's key values
   std::vector<report::Metrics> metrics;          // each point's
+  std::vector<std::string> metrics_read;         // those the claims read, in first use
 };
 
 struct ScenarioCheck {
@@ -88,6 +90,7 @@ struct PreparedSweep {
   std::vector<std::size_t> axis_lengths;
   std::vector<std::vector<std::string>> values;  // each point's key values
   std::vector<scenario::Scenario> points;
+  std::vector<std::string> metrics_read;  // SWEEP.METRIC.STAT's METRICs, in first use
 };
 
 // A scenario ready to run: every case loaded, every claim's names known.

@@ -2,16 +2,23 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <map>
 
+#include "check/claim.h"
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "cli/output_folder.h"
 #include "cli/report_sections.h"
 #include "cli/report_sweeps.h"
+#include "report/plot.h"
+#include "report/sweep_plot.h"
 #include "scenario/load.h"
 #include "sweep/manifest.h"
 #include "sweep/point_measure.h"
+#include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -71,17 +78,91 @@ report::Metrics ComparedMetrics::operator()(const check::PreparedCase& c) const 
   return sweep::measure_point(c.scenario);
 }
 
-std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment,
-                                                const check::CaseRunner& run_case) {
+ExperimentClaims experiment_claims(const ReportExperiment& experiment,
+                                   const check::CaseRunner& run_case) {
   check::CheckOptions options;
   options.run_case = run_case;
-  const check::ScenarioCheck checked = check::run_check(experiment.claims, options);
-  std::vector<report::ClaimRow> rows;
-  rows.reserve(checked.claims.size());
+  check::ScenarioCheck checked = check::run_check(experiment.claims, options);
+  ExperimentClaims claims;
+  claims.rows.reserve(checked.claims.size());
   for (const check::ClaimResult& c : checked.claims)
-    rows.push_back(
+    claims.rows.push_back(
         {c.name, c.reference, c.text, c.expression, c.expected_holds, c.observed_holds, c.margin});
-  return rows;
+  claims.sweeps = std::move(checked.sweeps);
+  return claims;
+}
+
+namespace {
+
+// a metric's value as the table shows it; none (a run that never settles) as "-"
+std::string cell_text(double value) {
+  if (!std::isfinite(value)) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+std::string sweep_caption(const check::SweepResult& result) {
+  std::string axes;
+  for (const std::string& key : result.keys) axes += (axes.empty() ? "" : " x ") + key;
+  return "sweep " + result.name + (result.figure.empty() ? "" : " (" + result.figure + ")") + ": " +
+         (result.meaning.empty() ? "" : result.meaning + "; ") + axes + ", " +
+         std::to_string(result.values.size()) + " points";
+}
+
+}  // namespace
+
+std::vector<report::ClaimSweep> claim_sweeps(const std::vector<check::SweepResult>& sweeps,
+                                             const std::string& stem, const fs::path& out,
+                                             std::vector<report::Link>& files) {
+  std::vector<report::ClaimSweep> shown;
+  const std::string folder = stem + "/claim_sweeps";
+  for (const check::SweepResult& result : sweeps) {
+    report::ClaimSweep s{sweep_caption(result), {result.keys, {}}, {}};
+    for (const std::string& metric : result.metrics_read) s.points.columns.push_back(metric);
+    // each metric read, at every point in grid order
+    std::vector<std::vector<double>> read(result.metrics_read.size());
+    std::string csv = sweep::header_line(result.keys);  // as `sweep` writes its points
+    for (size_t p = 0; p < result.values.size(); ++p) {
+      const std::map<std::string, double> values = check::metric_values(result.metrics.at(p));
+      std::vector<std::string> row = result.values[p];
+      for (size_t m = 0; m < result.metrics_read.size(); ++m) {
+        const double value = values.at(result.metrics_read[m]);
+        read[m].push_back(value);
+        row.push_back(cell_text(value));
+      }
+      s.points.rows.push_back(std::move(row));
+      csv += sweep::row_line(p, result.values[p], result.metrics[p]);
+    }
+    fs::create_directories(out / folder);
+    const std::string csv_path = folder + "/" + result.name + ".csv";
+    util::write_file_atomically(out / csv_path, csv);
+    files.push_back({csv_path, "sweep " + result.name + " points (csv)"});
+    if (report::plotting_available()) {
+      std::vector<report::SweepPlotAxis> axes;
+      size_t stride = result.values.size();
+      for (size_t a = 0; a < result.keys.size(); ++a) {
+        stride /= result.axis_lengths[a];
+        std::vector<std::string> values;
+        for (size_t i = 0; i < result.axis_lengths[a]; ++i)
+          values.push_back(result.values[i * stride][a]);
+        axes.push_back({result.keys[a], std::move(values)});
+      }
+      for (size_t m = 0; m < result.metrics_read.size(); ++m) {
+        const std::string png = folder + "/" + result.name + "_" + result.metrics_read[m] + ".png";
+        report::plot_sweep(axes, read[m], result.metrics_read[m],
+                           "sweep " + result.name + ": " + result.metrics_read[m], out / png);
+        const bool gaps =
+            std::any_of(read[m].begin(), read[m].end(), [](double v) { return !std::isfinite(v); });
+        s.figures.push_back({png, result.metrics_read[m] + " over the sweep " + result.name +
+                                      (gaps ? "; grey, and - in the table: no value there (a "
+                                              "settling time: the run does not settle)"
+                                            : "")});
+      }
+    }
+    shown.push_back(std::move(s));
+  }
+  return shown;
 }
 
 namespace {
@@ -192,7 +273,10 @@ int report_main(const std::vector<std::string>& args) {
     std::vector<ComparedCase> measured;
     page.sections.push_back(report_experiment(e, out, options->run, measured));
     compared.add(e.file, measured);
-    page.sections.back().claims = experiment_claims(e, std::cref(compared));
+    ExperimentClaims claims = experiment_claims(e, std::cref(compared));
+    report::Section& section = page.sections.back();
+    section.claims = std::move(claims.rows);
+    section.claim_sweeps = claim_sweeps(claims.sweeps, e.stem, out, section.files);
     progress.advance();
   }
   progress.finish();

@@ -31,10 +31,23 @@ struct ReportExperiment;
 int report_main(const std::vector<std::string>& args);
 
 // The experiment's [claim] sections as check/check.h evaluates them, one row each; none
-// (the page says "no claims encoded") for a file without claims. run_case gives each
-// case's metrics (default: measured again).
-std::vector<report::ClaimRow> experiment_claims(const ReportExperiment& experiment,
-                                                const check::CaseRunner& run_case = {});
+// (the page says "no claims encoded") for a file without claims; and the points of each
+// [sweep] a claim reads. run_case gives each case's metrics (default: measured again).
+struct ExperimentClaims {
+  std::vector<report::ClaimRow> rows;
+  std::vector<check::SweepResult> sweeps;
+};
+ExperimentClaims experiment_claims(const ReportExperiment& experiment,
+                                   const check::CaseRunner& run_case = {});
+
+// Each sweep's points as the page shows them: a table (the grid's keys, then each metric
+// the claims read; "-" where a metric has no value) and, under out/<stem>/claim_sweeps/,
+// NAME.csv with the points and, where gnuplot is installed, NAME_METRIC.png: the metric
+// against the axis (one axis) or its heat map (two axes). files gets the CSVs' links.
+std::vector<report::ClaimSweep> claim_sweeps(const std::vector<check::SweepResult>& sweeps,
+                                             const std::string& stem,
+                                             const std::filesystem::path& out,
+                                             std::vector<report::Link>& files);
 
 // The metrics compare measured for the cases of the experiments reported so far, by
 // scenario file and case; a case not among them (a built-in only a claim names, a case

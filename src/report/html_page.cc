@@ -214,6 +214,9 @@ std::string section_html(const Section& s) {
   html += element("h3", "cases overlaid") + "\n" + figures_html(s.panels);
   html += element("h3", "metrics") + "\n" + table_html(s.metrics, "metrics");
   html += element("h3", "claims") + "\n" + claims_html(s.claims);
+  for (const ClaimSweep& sweep : s.claim_sweeps)
+    html += element("h4", "points the claims read: " + sweep.caption) + "\n" +
+            figures_html(sweep.figures) + table_html(sweep.points, "metrics");
   if (!s.sweeps.empty()) html += element("h3", "sweeps") + "\n" + figures_html(s.sweeps);
   if (!s.stability.empty() || !s.stability_text.empty())
     html += element("h3", "stability of the linear loops") + "\n" +

@@ -1,7 +1,7 @@
 // The report's one HTML page, from plain data (nothing here runs a simulation):
 //
 //   Page {Sections: the experiment's words and figure numbers, its panels, metrics table,
-//   claims, sweep figures, stability figures, video}
+//   claims and the sweep points they read, sweep figures, stability figures, video}
 //     → index.html text: a summary table (experiment, claims as expected, held / expected
 //       to hold, a link to its section), then one section per experiment
 //
@@ -52,6 +52,14 @@ struct Link {
   std::string caption;
 };
 
+// A sweep a claim reads (a [sweep NAME] of the scenario file): the points it read, with
+// their figures, so a verdict over a grid can be seen, not only its statistic.
+struct ClaimSweep {
+  std::string caption;        // "sweep k_mu (Fig. 4.12): observer.k x observer.mu, 20 points"
+  Table points;               // the grid's keys, then each metric the claims read
+  std::vector<Link> figures;  // one a metric: a line for one axis, a heat map for two
+};
+
 struct Section {
   std::string id;            // the anchor, [A-Za-z0-9._-] (the scenario file's stem)
   std::string title;         // "4.1 step tracking"
@@ -61,12 +69,13 @@ struct Section {
   std::vector<Link> panels;  // position / velocity / friction with the cases overlaid
   Table metrics;             // case x metric
   std::vector<ClaimRow> claims;
-  std::vector<Link> sweeps;     // heat maps and k / mu figures
-  std::vector<Link> stability;  // Nyquist and Bode figures
-  std::string stability_text;   // the margins and verdict, as printed
-  std::optional<Link> video;    // an mp4
-  std::string video_note;       // shown when there is no video
-  std::vector<Link> files;      // the data behind the figures (CSV, Markdown)
+  std::vector<ClaimSweep> claim_sweeps;  // the points of the sweeps the claims read
+  std::vector<Link> sweeps;              // heat maps and k / mu figures
+  std::vector<Link> stability;           // Nyquist and Bode figures
+  std::string stability_text;            // the margins and verdict, as printed
+  std::optional<Link> video;             // an mp4
+  std::string video_note;                // shown when there is no video
+  std::vector<Link> files;               // the data behind the figures (CSV, Markdown)
 };
 
 struct Page {

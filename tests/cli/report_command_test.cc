@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <regex>
 
@@ -13,6 +14,7 @@
 #include "cli/command_line.h"
 #include "cli/compare_command.h"
 #include "cli/report_sections.h"
+#include "cli/sweep_command.h"
 #include "report/html_page.h"
 #include "report/plot.h"
 #include "scenario/load.h"
@@ -129,7 +131,7 @@ TEST_F(ReportCommand, ClaimsReadTheMetricsCompareMeasured) {
   const fs::path sine = folder / "4_8_sine_disturbance.ini";
   const ReportExperiment e{
       sine, "4_8_sine_disturbance", scenario::load(sine), {}, check::prepare_check(sine)};
-  const std::vector<report::ClaimRow> rows = experiment_claims(e, std::cref(compared));
+  const std::vector<report::ClaimRow> rows = experiment_claims(e, std::cref(compared)).rows;
   EXPECT_EQ(compared.measured(), 0u);  // nothing ran twice, the imported case neither
   EXPECT_EQ(compared.reused(), e.claims.cases.size());
   EXPECT_GT(e.claims.cases.size(), 5u);  // 4.8's five and 4.5's uncompensated
@@ -140,6 +142,40 @@ TEST_F(ReportCommand, ClaimsReadTheMetricsCompareMeasured) {
     EXPECT_EQ(rows[i].margin, alone.claims[i].margin) << rows[i].claim;
   }
   EXPECT_GT(compare_cases_run, 0u);
+}
+
+// a claim over a [sweep] shows the points it read: a table with a row per point (the
+// metric as measured at that point alone), the points' CSV (the rows `sliderlab sweep`
+// writes for the same grid) and, with gnuplot, a figure per metric read
+TEST_F(ReportCommand, AClaimOverASweepShowsThePointsItRead) {
+  const fs::path folder = scenarios("");
+  std::ofstream(folder / "4_1_step.ini", std::ios::app)
+      << "\n[sweep k]\nmeaning = two gains\nfigure = Fig. 4.6\ngrid = observer.k=1,20\n"
+         "[claim k_helps]\nref = 4.1\nexpr = k.iae.decreasing == 1\nexpect = holds\n";
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(report_main({folder.string(), "--out", out.string(), "-q"}), 0);
+  const std::string html = slurp(out / "index.html");
+  EXPECT_NE(html.find("points the claims read: sweep k (Fig. 4.6): two gains; observer.k, 2 "
+                      "points"),
+            std::string::npos);
+  const fs::path file = folder / "4_1_step.ini";
+  for (const char* k : {"1", "20"}) {
+    scenario::LoadOptions load;
+    load.overrides = {{"observer.k", k}};
+    char iae[32];
+    std::snprintf(iae, sizeof iae, "%.4g", sweep::measure_point(scenario::load(file, load)).iae);
+    EXPECT_NE(html.find("<tr><td>" + std::string(k) + "</td><td>" + iae + "</td></tr>"),
+              std::string::npos)
+        << "k = " << k << ", iae " << iae;
+  }
+  ASSERT_EQ(sweep_main({file.string(), "--grid", "observer.k=1,20", "--out",
+                        (dir_ / "swept").string(), "-q", "--no-plot", "--jobs", "1"}),
+            0);
+  EXPECT_EQ(slurp(out / "4_1_step/claim_sweeps/k.csv"), slurp(dir_ / "swept/sweep.csv"));
+  EXPECT_NE(html.find("href=\"4_1_step/claim_sweeps/k.csv\""), std::string::npos);
+  if (report::plotting_available()) {
+    EXPECT_TRUE(fs::is_regular_file(out / "4_1_step/claim_sweeps/k_iae.png"));
+  }
 }
 
 TEST_F(ReportCommand, SameInputSameBytes) {
