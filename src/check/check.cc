@@ -1,7 +1,6 @@
 #include "check/check.h"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "sweep/point_runner.h"
 #include "sweep/sweep_error.h"
 #include "util/interrupt.h"
+#include "util/natural_order.h"
 
 namespace sliderlab::check {
 
@@ -169,28 +169,6 @@ std::map<std::string, double> sweep_values(const SweepResult& s,
   return values;
 }
 
-// "4_2_pp" before "4_10_fixed": runs of digits compare as numbers, so sections keep the
-// thesis' order
-bool natural_less(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
-        std::isdigit(static_cast<unsigned char>(b[j]))) {
-      size_t i_end = i, j_end = j;
-      while (i_end < a.size() && std::isdigit(static_cast<unsigned char>(a[i_end]))) ++i_end;
-      while (j_end < b.size() && std::isdigit(static_cast<unsigned char>(b[j_end]))) ++j_end;
-      const std::string x = a.substr(i, i_end - i), y = b.substr(j, j_end - j);
-      if (x.size() != y.size()) return x.size() < y.size();
-      if (x != y) return x < y;
-      i = i_end, j = j_end;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i, ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
-
 }  // namespace
 
 bool ScenarioCheck::as_expected() const {
@@ -319,7 +297,7 @@ std::vector<fs::path> scenario_files(const fs::path& file_or_folder) {
     if (entry.path().extension() == ".ini" && entry.is_regular_file())
       files.push_back(entry.path());
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
-    return natural_less(a.filename().string(), b.filename().string());
+    return util::natural_less(a.filename().string(), b.filename().string());
   });
   if (files.empty())
     throw scenario::ScenarioError(file_or_folder.string() + ": no scenario (*.ini) files");

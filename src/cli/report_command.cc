@@ -1,7 +1,6 @@
 #include "cli/report_command.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -21,37 +20,12 @@
 #include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
+#include "util/natural_order.h"
 #include "util/progress.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
-
-bool natural_less(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
-  while (i < a.size() && j < b.size()) {
-    if (digit(a[i]) && digit(b[j])) {
-      size_t i_end = i, j_end = j;
-      while (i_end < a.size() && digit(a[i_end])) ++i_end;
-      while (j_end < b.size() && digit(b[j_end])) ++j_end;
-      // as numbers: the shorter run without leading zeros is the smaller
-      const std::string_view x = std::string_view(a).substr(i, i_end - i);
-      const std::string_view y = std::string_view(b).substr(j, j_end - j);
-      const std::string_view x_digits = x.substr(std::min(x.find_first_not_of('0'), x.size()));
-      const std::string_view y_digits = y.substr(std::min(y.find_first_not_of('0'), y.size()));
-      if (x_digits.size() != y_digits.size()) return x_digits.size() < y_digits.size();
-      if (x_digits != y_digits) return x_digits < y_digits;
-      i = i_end;
-      j = j_end;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j || (a.size() - i == b.size() - j && a < b);
-}
 
 namespace {
 
@@ -225,7 +199,7 @@ std::vector<ReportExperiment> load_experiments(const fs::path& dir) {
       names.push_back(entry.path().filename().string());
   if (error) throw UsageError(dir.string() + ": cannot be read: " + error.message());
   if (names.empty()) throw UsageError(dir.string() + ": holds no scenario file (*.ini)");
-  std::sort(names.begin(), names.end(), natural_less);
+  std::sort(names.begin(), names.end(), util::natural_less);
   const std::vector<ReportSweep> sweeps = load_report_sweeps(dir, names);
   std::vector<ReportExperiment> experiments;
   for (const std::string& name : names) {

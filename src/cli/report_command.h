@@ -64,7 +64,4 @@ class ComparedMetrics {
   mutable std::size_t reused_ = 0, measured_ = 0;
 };
 
-// "4_2_pp.ini" before "4_10_fixed.ini": runs of digits compare as numbers.
-bool natural_less(const std::string& a, const std::string& b);
-
 }  // namespace sliderlab::cli

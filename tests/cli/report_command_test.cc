@@ -19,6 +19,7 @@
 #include "report/plot.h"
 #include "scenario/load.h"
 #include "sweep/point_measure.h"
+#include "util/natural_order.h"
 
 namespace sliderlab::cli {
 namespace {
@@ -298,13 +299,13 @@ TEST(NaturalOrder, SectionNumbersAsNumbers) {
   std::vector<std::string> names = {
       "4_10_fixed.ini",     "4_2_pp.ini",         "4_1_step.ini",        "4_11_velocity.ini",
       "4_6_logcosh_k5.ini", "4_6_logcosh_k1.ini", "4_9_time_varying.ini"};
-  std::sort(names.begin(), names.end(), natural_less);
+  std::sort(names.begin(), names.end(), util::natural_less);
   EXPECT_EQ(names, (std::vector<std::string>{"4_1_step.ini", "4_2_pp.ini", "4_6_logcosh_k1.ini",
                                              "4_6_logcosh_k5.ini", "4_9_time_varying.ini",
                                              "4_10_fixed.ini", "4_11_velocity.ini"}));
-  EXPECT_FALSE(natural_less("a", "a"));
-  EXPECT_TRUE(natural_less("a", "ab"));
-  EXPECT_TRUE(natural_less("a2", "a010"));
+  EXPECT_FALSE(util::natural_less("a", "a"));
+  EXPECT_TRUE(util::natural_less("a", "ab"));
+  EXPECT_TRUE(util::natural_less("a2", "a010"));
 }
 
 }  // namespace
