@@ -94,12 +94,14 @@ std::string root_text(std::complex<double> r) {
   return text;
 }
 
-void print_text(std::ostream& out, const LoopReport& r) {
+// plant: "" for the model the designs assume, else what the loop is closed around
+void print_text(std::ostream& out, const LoopReport& r, const std::string& plant = "") {
   const LoopAnalysis& a = r.analysis;
   const control::Margins& m = a.margins;
   const control::Verdict& v = a.verdict;
   constexpr double kDeg = 180.0 / std::numbers::pi;
-  out << a.model.name << " loop: " << a.model.description << "\n";
+  out << a.model.name << " loop" << (plant.empty() ? "" : " on the " + plant) << ": "
+      << a.model.description << "\n";
   out << "  gain margin      ";
   if (std::isfinite(m.gain_margin))
     out << number(m.gain_margin) << " (" << number(20 * std::log10(m.gain_margin), 4)
@@ -192,8 +194,13 @@ nlohmann::json to_json(const LoopReport& r) {
   return j;
 }
 
-std::vector<LoopReport> analyze_scenario(const scenario::Scenario& s) {
-  const scenario::ScenarioLoops loops = scenario::loop_models(s);
+// "two-mass plant (encoder on the load)"
+std::string two_mass_plant_name(const scenario::Scenario& s) {
+  return "two-mass plant (encoder on the " + std::string(util::enum_name(s.two_mass.encoder)) + ")";
+}
+
+std::vector<LoopReport> analyze_loops(const scenario::Scenario& s,
+                                      const scenario::ScenarioLoops& loops) {
   std::vector<LoopReport> reports;
   if (s.controller_type == scenario::ControllerType::smith) {
     reports.push_back({control::analyze(loops.velocity), {}, {}, {}, {}});
@@ -260,6 +267,8 @@ int analyze_main(const std::vector<std::string>& args) {
     std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
                  "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
                  "from the linear model with its exact delays (no friction, no observer).\n"
+                 "On a two-mass rig the loops are the designs' rigid body, then the same\n"
+                 "controllers around the motor and load coupled by the spring-damper.\n"
                  "Writes OUT/nyquist_<loop>.csv (omega,re,im), OUT/bode_<loop>.csv (omega,\n"
                  "L_dB,phase_deg,S_dB,T_dB: |L|, arg L, |S| = |1/(1+L)|, |T| = |L/(1+L)|),\n"
                  "OUT/margins.csv, OUT/analysis.json, OUT/nyquist.png and OUT/bode.png (the\n"
@@ -276,9 +285,12 @@ int analyze_main(const std::vector<std::string>& args) {
                                   : default_output_folder(s.name, "-analysis"));
   const fs::path& dir = folder.path();
   std::vector<LoopReport> reports;
-  std::vector<BodeLoop> bode;  // computed before anything is written
+  std::vector<LoopReport> two_mass_reports;  // the same loops around the compliant plant
+  std::vector<BodeLoop> bode;                // computed before anything is written
   try {
-    reports = analyze_scenario(s);
+    reports = analyze_loops(s, scenario::loop_models(s));
+    if (const std::optional<scenario::ScenarioLoops> loops = scenario::two_mass_loop_models(s))
+      two_mass_reports = analyze_loops(s, *loops);
     if (const std::optional<TwoMassNote> note = two_mass_note(s))
       for (LoopReport& r : reports)
         r.compliance = loop_at_compliance(*note, r.analysis.model.loop(),
@@ -294,7 +306,10 @@ int analyze_main(const std::vector<std::string>& args) {
 
   std::ostringstream text;
   nlohmann::json all = nlohmann::json::array();
-  for (const LoopReport& r : reports) all.push_back(to_json(r));
+  for (size_t i = 0; i < reports.size(); ++i) {
+    all.push_back(to_json(reports[i]));
+    if (i < two_mass_reports.size()) all.back()["two_mass_plant"] = to_json(two_mass_reports[i]);
+  }
   if (options.json) {
     for (const auto& j : all) text << j.dump() << "\n";
   } else {
@@ -305,10 +320,18 @@ int analyze_main(const std::vector<std::string>& args) {
          << " s); linear model, no friction, no observer\n";
     if (const std::optional<TwoMassNote> note = two_mass_note(s)) text << two_mass_text(*note);
     for (const LoopReport& r : reports) print_text(text, r);
+    const std::string compliant = two_mass_reports.empty() ? "" : two_mass_plant_name(s);
+    if (!two_mass_reports.empty())
+      text << "the same controllers around the " << compliant
+           << " (H(s) of control/loop_model.h; the verdict the rigid model cannot give):\n";
+    for (const LoopReport& r : two_mass_reports) print_text(text, r, compliant);
     // the outermost loop's characteristic is the whole cascade's
     text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")
          << " (linear model: no friction, no observer; closed-loop modes of the "
          << reports.back().analysis.model.name << " loop)\n";
+    if (!two_mass_reports.empty())
+      text << "cascade on the " << compliant << ": "
+           << (two_mass_reports.back().analysis.verdict.stable ? "stable" : "unstable") << "\n";
   }
 
   try {

@@ -39,12 +39,24 @@ struct LoopModel {
 };
 
 // Plant and the controller's model of it; no defaults here (the scenario states them).
+// The plant's velocity response to force is e^{-Td s} H(s) / (M s): H = 1 for a rigid
+// body; a compliant one (two_mass_compliance) has H(0) = 1 and its resonance in H. The
+// controllers' model is always the rigid e^{-Td^ s} / (M^ s).
 struct PlantModel {
-  double mass = 0;         // M, kg
-  double delay = 0;        // Td, s
-  double model_mass = 0;   // M^, kg
-  double model_delay = 0;  // Td^, s
+  double mass = 0;                 // M, kg
+  double delay = 0;                // Td, s
+  double model_mass = 0;           // M^, kg
+  double model_delay = 0;          // Td^, s
+  Polynomial compliance_num{1.0};  // H = compliance_num / compliance_den
+  Polynomial compliance_den{1.0};
 };
+
+// H(s) of a motor M_m and a load M_l coupled by a spring k and damper c, force on the
+// motor, velocity read on the motor (collocated) or on the load: with the reduced mass
+// m = M_m M_l / (M_m + M_l), H = (M_l s^2 + c s + k) / (m s^2 + c s + k) on the motor,
+// (c s + k) / (m s^2 + c s + k) on the load; both tend to 1 as k grows.
+void set_two_mass_compliance(PlantModel& plant, double motor_mass, double load_mass,
+                             double stiffness, double damping, bool encoder_on_load);
 
 // Smith velocity loop: u = M^ C0v (v_ref - v - w), w = (1 - e^{-Td^ s})/(M^ s) u, plant
 // e^{-Td s}/(M s). With C0v = n/d: den = d s + n (1 - e^{-Td^ s}) (plant integrator times

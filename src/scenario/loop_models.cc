@@ -13,10 +13,9 @@ double baseline_force_scale(const Scenario& s) {
   return s.velocity_loop.mass_normalised ? s.controller_mass() : 1.0;
 }
 
-ScenarioLoops loop_models(const Scenario& s) {
-  // a two-mass rig is modelled as its rigid body (cli/two_mass_note.h says what that leaves out)
-  const control::PlantModel plant{s.rigid_mass(), s.delay, s.controller_mass(),
-                                  s.controller_delay()};
+namespace {
+
+ScenarioLoops loops_on(const Scenario& s, const control::PlantModel& plant) {
   const bool position = s.position_mode();
   if (s.controller_type == ControllerType::smith) {
     const auto designed = design_loops(s);
@@ -39,6 +38,26 @@ ScenarioLoops loop_models(const Scenario& s) {
     loops.actuator = control::classical_actuator_loop(cp, cv, scale, plant);
   }
   return loops;
+}
+
+control::PlantModel rigid_plant(const Scenario& s) {
+  return {s.rigid_mass(), s.delay, s.controller_mass(), s.controller_delay()};
+}
+
+}  // namespace
+
+ScenarioLoops loop_models(const Scenario& s) {
+  // a two-mass rig is modelled as its rigid body (cli/two_mass_note.h says what that leaves out)
+  return loops_on(s, rigid_plant(s));
+}
+
+std::optional<ScenarioLoops> two_mass_loop_models(const Scenario& s) {
+  if (!s.two_mass_rig()) return std::nullopt;
+  control::PlantModel plant = rigid_plant(s);
+  control::set_two_mass_compliance(plant, s.mass, s.two_mass.load_mass, s.two_mass.stiffness,
+                                   s.two_mass.damping,
+                                   s.two_mass.encoder == sim::EncoderSide::load);
+  return loops_on(s, plant);
 }
 
 }  // namespace sliderlab::scenario

@@ -2,6 +2,8 @@
 //
 //   smith      L_v = C_v P (3.24), L_p = C_p T_v / s
 //   p-p/pi-pi  L_v = scale C_v P, L_p = C_p T_v / s, and the cascade broken at the force
+//   with P the rigid body e^{-Td s}/(M s) the designs assume, or on a two-mass rig also
+//   the compliant plant the controllers really drive
 #pragma once
 
 #include <optional>
@@ -19,6 +21,11 @@ struct ScenarioLoops {
 
 // Throws ScenarioError for a controller without a feedback loop (open_loop).
 ScenarioLoops loop_models(const Scenario& scenario);
+
+// On a two-mass rig, the same controllers around the plant they really drive: the motor
+// and load coupled by the spring-damper, the velocity read on the encoder's side
+// (control::set_two_mass_compliance); nullopt on a one-mass rig.
+std::optional<ScenarioLoops> two_mass_loop_models(const Scenario& scenario);
 
 // The baselines' C(s): P, or (P s + I)/s for pi-pi.
 control::TransferFunction baseline_controller(const Scenario& scenario, const LoopSpec& loop);
