@@ -133,7 +133,12 @@ void print_text(std::ostream& out, const LoopReport& r, const std::string& plant
   }
   out << (v.rightmost.verified ? " (confirmed by the root count)" : " (unconfirmed)") << "\n";
   out << "  Nyquist check    P = " << v.open_loop_unstable << " open-loop RHP pole(s), "
-      << v.origin_poles << " at s = 0, N = " << v.encirclements
+      << v.origin_poles << " at s = 0";
+  if (!v.open_loop_axis_poles.empty()) {
+    out << ", on the imaginary axis at w =";
+    for (const double w : v.open_loop_axis_poles) out << " " << number(w);
+  }
+  out << ", N = " << v.encirclements
       << " clockwise encirclement(s) of -1: Z = " << v.nyquist_unstable
       << (v.nyquist_agrees ? " (agrees)" : " (DISAGREES with the root count)") << "\n";
   if (r.gain_loop) {
@@ -179,6 +184,7 @@ nlohmann::json to_json(const LoopReport& r) {
                       {"origin_poles", v.origin_poles},
                       {"encirclements", v.encirclements},
                       {"nyquist_agrees", v.nyquist_agrees},
+                      {"open_loop_axis_poles", v.open_loop_axis_poles},
                       {"stable", v.stable},
                       {"characteristic", a.model.characteristic().to_string(12)}};
   if (r.compliance) j["compliance"] = loop_compliance_json(*r.compliance);
@@ -323,7 +329,7 @@ int analyze_main(const std::vector<std::string>& args) {
     const std::string compliant = two_mass_reports.empty() ? "" : two_mass_plant_name(s);
     if (!two_mass_reports.empty())
       text << "the same controllers around the " << compliant
-           << " (H(s) of control/loop_model.h; the verdict the rigid model cannot give):\n";
+           << ", the coupling's H(s) of src/control/loop_model.h in the plant:\n";
     for (const LoopReport& r : two_mass_reports) print_text(text, r, compliant);
     // the outermost loop's characteristic is the whole cascade's
     text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")

@@ -165,7 +165,7 @@ FrequencyRange frequency_range(const QuasiRational& loop) {
 }
 
 int clockwise_encirclements(const QuasiRational& loop, int origin_order,
-                            const FrequencyRange& range) {
+                            const FrequencyRange& range, const std::vector<double>& axis_poles) {
   PointBudget budget("Nyquist encirclement count");
   const auto F = [&](double w) {
     budget.spend();
@@ -185,8 +185,26 @@ int clockwise_encirclements(const QuasiRational& loop, int origin_order,
   double w_prev = start;
   const cd f_start = F(start);
   cd f_prev = f_start;
+  std::vector<double> poles;
+  for (const double w : axis_poles)
+    if (w > start && w < range.omega_max) poles.push_back(w);
+  std::sort(poles.begin(), poles.end());
+  size_t next_pole = 0;
+  constexpr double kArc = 1e-7;  // the arc's radius, relative to w_p
   for (int i = 1; i < count; ++i) {
     const double w = start * std::pow(range.omega_max / start, i / (count - 1.0));
+    // up to each pole below w, around it clockwise (arg L: -pi), on from just past it
+    while (next_pole < poles.size() && poles[next_pole] <= w) {
+      const double below = poles[next_pole] * (1 - kArc), above = poles[next_pole] * (1 + kArc);
+      ++next_pole;
+      if (below <= w_prev) continue;  // two poles closer than the arc: the first one's
+      const cd f_below = F(below), f_above = F(above);
+      total += change(w_prev, f_prev, below, f_below, 0);
+      const double raw = std::arg(f_above / f_below);
+      total += raw - 2 * kPi * std::round((raw + kPi) / (2 * kPi));
+      w_prev = above;
+      f_prev = f_above;
+    }
     const cd f = F(w);
     total += change(w_prev, f_prev, w, f, 0);
     w_prev = w;

@@ -67,8 +67,11 @@ struct FrequencyRange {
 FrequencyRange frequency_range(const QuasiRational& loop);
 
 // Clockwise encirclements of -1 by L(j w), w over the whole axis, indented right of s = 0
-// around a pole of L of order origin_order.
+// around a pole of L of order origin_order, and right of +-j w_p around each simple pole
+// w_p of axis_poles (in the range; an undamped mode, or a controller's internal model of
+// a sine): L turns by -pi on each arc.
 int clockwise_encirclements(const QuasiRational& loop, int origin_order,
-                            const FrequencyRange& range);
+                            const FrequencyRange& range,
+                            const std::vector<double>& axis_poles = {});
 
 }  // namespace sliderlab::control

@@ -51,7 +51,12 @@ Verdict stability(const LoopModel& model, bool with_rightmost) {
   v.origin_poles = std::max(0, den_order - model.num.order_at_origin());
   // den's zeros at the origin lie left of the indented contour; step just past them
   v.open_loop_unstable = count_zeros_right_of(model.den, den_order > 0 ? 1e-5 : 0.0).right;
-  v.encirclements = clockwise_encirclements(L, v.origin_poles, frequency_range(L));
+  const FrequencyRange range = frequency_range(L);
+  // below the range's start the contour's indentation at s = 0 covers them (and a zero at
+  // the origin shows there as spurious near-axis ones)
+  for (const double omega : count_zeros_right_of(model.den, 0.0).on_line)
+    if (omega >= range.omega_min) v.open_loop_axis_poles.push_back(omega);
+  v.encirclements = clockwise_encirclements(L, v.origin_poles, range, v.open_loop_axis_poles);
   v.nyquist_unstable = v.open_loop_unstable + v.encirclements;
   v.nyquist_agrees = v.nyquist_unstable == closed.right;
   return v;

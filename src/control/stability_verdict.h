@@ -36,6 +36,9 @@ struct Verdict {
   int encirclements = 0;       // N: clockwise turns of L(j w) around -1
   int nyquist_unstable = 0;    // P + N
   bool nyquist_agrees = false;
+  // omega > 0 of open-loop poles on the imaginary axis (an undamped mode, a controller's
+  // internal model of a sine): the contour is indented right of each
+  std::vector<double> open_loop_axis_poles;
 };
 Verdict stability(const LoopModel& model, bool with_rightmost = true);
 

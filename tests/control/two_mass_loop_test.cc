@@ -68,6 +68,27 @@ TEST(TwoMassLoop, AMotorEncoderIsStableForEveryGain) {
   EXPECT_FALSE(control::critical_gain(p_velocity_loop(1.0, plant)));
 }
 
+// c = 0: the open loop has poles on the axis at w_r = sqrt(k / m); the Nyquist contour,
+// indented around them, agrees with Routh on the collocated cubic
+// M m s^3 + K M_l s^2 + k M s + K k (stable, since M_l > m) and on the non-collocated
+// one, M m s^3 + (M k) s + K k (a zero s^2 coefficient: two roots in the right half plane)
+TEST(TwoMassLoop, AnUndampedCouplingIsIndentedAroundItsAxisPoles) {
+  const control::Verdict v =
+      control::stability(p_velocity_loop(4.0, two_mass_plant(false, kStiffness, 0.0)));
+  const double reduced = kMotor * kLoad / kMass;
+  ASSERT_EQ(v.open_loop_axis_poles.size(), 1u);
+  EXPECT_NEAR(v.open_loop_axis_poles[0], std::sqrt(kStiffness / reduced), 1e-6);
+  EXPECT_TRUE(v.stable);
+  EXPECT_TRUE(v.nyquist_agrees);
+  const control::Verdict on_load =
+      control::stability(p_velocity_loop(4.0, two_mass_plant(true, kStiffness, 0.0)));
+  EXPECT_EQ(on_load.unstable_roots, 2);
+  EXPECT_EQ(on_load.nyquist_unstable, 2);
+  EXPECT_TRUE(on_load.nyquist_agrees);
+  EXPECT_TRUE(
+      control::stability(p_velocity_loop(4.0, two_mass_plant(false))).open_loop_axis_poles.empty());
+}
+
 // the Smith loop of a delayed plant on a coupling 10^6 times as stiff as the rig's, with
 // its damping ratio (c grows as sqrt(k); with c kept the resonance's peak, Q = 24000,
 // would reach |L| = 1 however high it lies)
