@@ -9,8 +9,15 @@ constexpr int kZigzags = 8;  // points of a drawn spring
 
 }  // namespace
 
-double compliance_link(const Props& props) {
-  return 2.0 * props.slider_width;
+double compliance_link(const Props& props, const report::Trace& trace) {
+  double closing = 0;  // m
+  for (const report::TraceRow& row : trace.rows) {
+    const bool two_mass = (trace.extras & report::kTraceLoad) != 0;
+    if (two_mass) closing = std::max(closing, row.p_motor - row.p_load);
+    if (trace.extras & report::kTraceAnchor)
+      closing = std::max(closing, (two_mass ? row.p_load : row.p) - row.x_anchor);
+  }
+  return 2.0 * props.slider_width + closing;
 }
 
 Box slider_box(const Props& props, double x, const Color& color) {
@@ -21,9 +28,8 @@ Box slider_box(const Props& props, double x, const Color& color) {
 }
 
 ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row,
-                                 report::TraceExtras extras, double slider_x) {
+                                 report::TraceExtras extras, double slider_x, double link) {
   ComplianceScene scene;
-  const double link = compliance_link(props);
   const double half_width = 0.5 * props.slider_width;
   // the body the anchor spring pulls: the load on a two-mass rig, else the slider
   double outer_x = slider_x;
@@ -46,8 +52,8 @@ ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row
 }
 
 double compliance_extent(const Props& props, const report::TraceRow& row,
-                         report::TraceExtras extras, double slider_x) {
-  const ComplianceScene scene = compliance_scene(props, row, extras, slider_x);
+                         report::TraceExtras extras, double slider_x, double link) {
+  const ComplianceScene scene = compliance_scene(props, row, extras, slider_x, link);
   double right = slider_x;
   if (scene.load) right = std::max(right, scene.load->hi.x);
   if (scene.anchor) right = std::max(right, scene.anchor->hi.x);

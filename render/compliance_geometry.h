@@ -6,8 +6,8 @@
 //     rig), zigzag springs between the faces (Mesh3D overlay lines)
 //
 // The bodies start together and the spring to the anchor is relaxed at p = x_anchor, so
-// the load and the post are drawn a fixed `link` to the right of where the trace puts
-// them: every drawn spring has its rest length at rest and stretches by the real
+// the load and the post are drawn a fixed `link` (one per trace) to the right of where the
+// trace puts them: every drawn spring has its rest length at rest and stretches by the real
 // deflection (a few mm under 4.1's step at 2000 N/m: one pixel or so; the LuGre
 // benchmark's spring, metres).
 #pragma once
@@ -30,19 +30,21 @@ struct ComplianceScene {
   std::vector<Spring> springs;
 };
 
-// the gap the drawn link adds between a body and the next, m
-double compliance_link(const Props& props);
+// the gap the drawn link adds between a body and the next, m: two slider widths, plus
+// the most the trace ever closes that gap (the motor ahead of the load, the outer body
+// past its anchor), so a drawn body never runs into the next one
+double compliance_link(const Props& props, const report::Trace& trace);
 // the slider box at x (its centre), m
 Box slider_box(const Props& props, double x, const Color& color);
 
-// what to draw for row, given the trace's optional groups; the slider (motor) is at
-// slider_x, m
+// what to draw for row, given the trace's optional groups and its compliance_link; the
+// slider (motor) is at slider_x, m
 ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row,
-                                 report::TraceExtras extras, double slider_x);
+                                 report::TraceExtras extras, double slider_x, double link);
 
 // the rightmost x the compliance scene of row reaches, m (slider_x without a part)
 double compliance_extent(const Props& props, const report::TraceRow& row,
-                         report::TraceExtras extras, double slider_x);
+                         report::TraceExtras extras, double slider_x, double link);
 
 // a spring's zigzag at height y on the plane z, as line pairs, added to mesh.overlay_lines
 void add_spring(Mesh3D& mesh, const ComplianceScene::Spring& spring, double y, double z,

@@ -64,10 +64,12 @@ SceneLayout make_layout(const std::vector<Lane>& lanes, const RenderOptions& opt
   SceneLayout layout(options.width, options.height, count, lo, hi);
   if (!compliant) return layout;
   double right = hi;
-  for (const Lane& lane : lanes)
+  for (const Lane& lane : lanes) {
+    const double link = compliance_link(layout.props(), lane.trace);
     for (const TraceRow& row : lane.trace.rows)
       right = std::max(right, compliance_extent(layout.props(), row, lane.trace.extras,
-                                                slider_x(lane.trace, row)));
+                                                slider_x(lane.trace, row), link));
+  }
   return SceneLayout(options.width, options.height, count, lo, right);
 }
 
@@ -89,6 +91,7 @@ SceneBuilder::SceneBuilder(const std::vector<Lane>& source, const RenderOptions&
     LaneSource lane;
     lane.label = source[i].label;
     lane.trace = source[i].trace;
+    lane.link = compliance_link(layout_.props(), lane.trace);
     lane.command_is_delayed = std::any_of(lane.trace.rows.begin(), lane.trace.rows.end(),
                                           [](const TraceRow& row) { return row.u_delayed != 0; });
     for (const TraceRow& row : lane.trace.rows)
@@ -188,7 +191,7 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
   const double half_depth = 0.5 * props.slider_depth;
   const double body_x = slider_x(lane.trace, now);
   scene.slider = slider_box(props, body_x, kSlider);
-  scene.compliance = compliance_scene(props, now, lane.trace.extras, body_x);
+  scene.compliance = compliance_scene(props, now, lane.trace.extras, body_x, lane.link);
   const auto arrow = [&](double force, double y, const Color& color) {
     return Arrow{force, body_x, force * metres_per_newton_, y, 0, props.arrow_thickness, color};
   };

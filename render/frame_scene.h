@@ -81,6 +81,7 @@ class SceneBuilder {
     std::string label;
     report::Trace trace;
     bool command_is_delayed = true;  // u_delayed when the trace has it, else u
+    double link = 0;                 // compliance_link of the trace, m
   };
   double command(const LaneSource& lane, const report::TraceRow& row) const {
     return lane.command_is_delayed ? row.u_delayed : row.u;

@@ -24,11 +24,17 @@ double length(const ComplianceScene::Spring& s) {
 
 TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   const Props p = props();
-  const double link = compliance_link(p), w = p.slider_width;
+  const double w = p.slider_width;
   report::TraceRow row;
   row.p_motor = 0.3;
   row.p_load = 0.3;
-  const ComplianceScene rest = compliance_scene(p, row, report::kTraceLoad, row.p_motor);
+  // a trace that never closes the gap keeps the bare link of two widths
+  report::Trace trace;
+  trace.extras = report::kTraceLoad;
+  trace.rows = {row};
+  const double link = compliance_link(p, trace);
+  EXPECT_NEAR(link, 2 * w, 1e-12);
+  const ComplianceScene rest = compliance_scene(p, row, report::kTraceLoad, row.p_motor, link);
   ASSERT_TRUE(rest.load);
   EXPECT_FALSE(rest.anchor);
   ASSERT_EQ(rest.springs.size(), 1u);
@@ -37,36 +43,62 @@ TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   EXPECT_NEAR(rest.springs[0].x1, rest.load->lo.x, 1e-12);  // the load's left face
   EXPECT_NEAR(length(rest.springs[0]), link - w, 1e-12);    // rest length
   row.p_load = 0.3 + 0.004;  // the load 4 mm ahead: the coupling stretched by 4 mm
-  const ComplianceScene pulled = compliance_scene(p, row, report::kTraceLoad, row.p_motor);
+  const ComplianceScene pulled = compliance_scene(p, row, report::kTraceLoad, row.p_motor, link);
   EXPECT_NEAR(length(pulled.springs[0]) - length(rest.springs[0]), 0.004, 1e-12);
 }
 
 TEST(ComplianceGeometry, AnchorSpringIsRelaxedWhereTheTraceSaysAndPullsTheOuterBody) {
   const Props p = props();
-  const double w = p.slider_width;
+  const double w = p.slider_width, link = 2 * w;
   report::TraceRow row;
   row.p = 0.2;
   row.x_anchor = 0.2;
-  const ComplianceScene one = compliance_scene(p, row, report::kTraceAnchor, row.p);
+  const ComplianceScene one = compliance_scene(p, row, report::kTraceAnchor, row.p, link);
   ASSERT_TRUE(one.anchor);
   ASSERT_EQ(one.springs.size(), 1u);
   EXPECT_NEAR(one.springs[0].x0, 0.2 + 0.5 * w, 1e-12);
   EXPECT_NEAR(one.springs[0].x1, one.anchor->lo.x, 1e-12);
   const double rest = length(one.springs[0]);
   row.x_anchor = 0.5;  // the anchor 0.3 m ahead
-  EXPECT_NEAR(length(compliance_scene(p, row, report::kTraceAnchor, row.p).springs[0]) - rest, 0.3,
-              1e-12);
+  EXPECT_NEAR(length(compliance_scene(p, row, report::kTraceAnchor, row.p, link).springs[0]) - rest,
+              0.3, 1e-12);
   // on a two-mass rig the anchor spring starts at the load's right face
   row.p_motor = 0.2;
   row.p_load = 0.25;
   const ComplianceScene both =
-      compliance_scene(p, row, report::kTraceLoad | report::kTraceAnchor, row.p_motor);
+      compliance_scene(p, row, report::kTraceLoad | report::kTraceAnchor, row.p_motor, link);
   ASSERT_EQ(both.springs.size(), 2u);
   EXPECT_NEAR(both.springs[1].x0, both.load->hi.x, 1e-12);
   EXPECT_NEAR(both.springs[1].x1, both.anchor->lo.x, 1e-12);
-  EXPECT_NEAR(compliance_extent(p, row, report::kTraceLoad | report::kTraceAnchor, 0.2),
+  EXPECT_NEAR(compliance_extent(p, row, report::kTraceLoad | report::kTraceAnchor, 0.2, link),
               both.anchor->hi.x, 1e-12);
-  EXPECT_FALSE(compliance_scene(p, row, 0, 0.2).load);
+  EXPECT_FALSE(compliance_scene(p, row, 0, 0.2, link).load);
+}
+
+// a soft coupling lets the motor run ahead of the load by more than a body's width, and
+// a body pushed past its anchor: the link grows by the most the gap ever closes, so no
+// drawn body reaches the next at any row, and the springs keep their rest length at rest
+TEST(ComplianceGeometry, BodiesNeverRunIntoEachOtherHoweverFarTheSpringsDeflect) {
+  const Props p = props();
+  const double w = p.slider_width;
+  report::Trace trace;
+  trace.extras = report::kTraceLoad | report::kTraceAnchor;
+  for (int i = 0; i <= 100; ++i) {
+    report::TraceRow row;
+    row.p_motor = 0.01 * i;
+    row.p_load = row.p_motor - 3 * w * std::sin(0.1 * i);  // up to 3 widths behind or ahead
+    row.x_anchor = row.p_load - 2 * w * std::cos(0.1 * i);
+    trace.rows.push_back(row);
+  }
+  const double link = compliance_link(p, trace);
+  EXPECT_NEAR(link, 2 * w + 3 * w, 0.01 * w);  // the largest closing is the load's, 3 widths
+  for (const report::TraceRow& row : trace.rows) {
+    const ComplianceScene scene = compliance_scene(p, row, trace.extras, row.p_motor, link);
+    ASSERT_TRUE(scene.load && scene.anchor);
+    EXPECT_GE(scene.load->lo.x, row.p_motor + 0.5 * w + w - 1e-12) << row.p_load;
+    EXPECT_GE(scene.anchor->lo.x, scene.load->hi.x + w - 1e-12) << row.x_anchor;
+    EXPECT_NEAR(length(scene.springs[0]), link - w + (row.p_load - row.p_motor), 1e-12);
+  }
 }
 
 TEST(ComplianceGeometry, SpringZigzagSpansItsEndsWithinItsAmplitude) {
