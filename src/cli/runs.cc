@@ -61,7 +61,8 @@ po::options_description runs_options(const RunsCommand& command) {
   const std::string out_default =
       "output folder (default out/<scenario.name>" + command.folder_suffix + ")";
   d.add_options()("help,h", "this help")("out,o", po::value<std::string>(), out_default.c_str())(
-      "quiet,q", po::bool_switch(), "print nothing but errors")(
+      "quiet,q", po::bool_switch(),
+      "no progress and no summary (errors and warnings of unused keys still go to stderr)")(
       "force", po::bool_switch(), "allow 100 times the usual ticks and delay slots");
   if (command.shows_runs)
     d.add_options()("render", po::bool_switch(),
