@@ -196,7 +196,19 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
     return Arrow{force, body_x, force * metres_per_newton_, y, 0, props.arrow_thickness, color};
   };
   scene.command = arrow(command(lane, now), props.arrow_y_command, kCommand);
-  scene.friction = arrow(-now.F, props.arrow_y_friction, kFriction);
+  // on a two-mass rig each body's own friction at that body (F, the HUD's, is their sum)
+  const bool two_mass = (lane.trace.extras & report::kTraceLoad) != 0;
+  scene.friction = arrow(-(two_mass ? now.F_motor : now.F), props.arrow_y_friction, kFriction);
+  if (two_mass && scene.compliance.load) {
+    const double load_x = 0.5 * (scene.compliance.load->lo.x + scene.compliance.load->hi.x);
+    scene.load_friction = Arrow{-now.F_load,
+                                load_x,
+                                -now.F_load * metres_per_newton_,
+                                props.arrow_y_friction,
+                                0,
+                                props.arrow_thickness,
+                                kFriction};
+  }
   scene.estimate = arrow(-now.F_hat, props.arrow_y_estimate, kEstimate);
   // the reference: a ghost outline of the slider, slightly larger so it shows around it
   const double grow = 1.1;
@@ -229,6 +241,7 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
     add_spring(mesh, spring, 0.5 * props.slider_height, half_depth, 0.2 * props.slider_height,
                kTick);
   for (const Arrow* force : {&scene.command, &scene.friction, &scene.estimate}) mesh.arrow(*force);
+  if (scene.load_friction) mesh.arrow(*scene.load_friction);
   mesh.box_edges(scene.reference_ghost);
 
   // the scale and the reference pointer on the base plate's front face
@@ -298,7 +311,9 @@ void SceneBuilder::build_labels(int index, const LaneScene& scene, Painter2D& ov
   // there is room, the arrows); the friction arrows show the force on the body (-F), their
   // labels show F as the HUD does
   std::vector<TextBox> arrows;
-  for (const Arrow* arrow : {&scene.command, &scene.friction, &scene.estimate}) {
+  std::vector<const Arrow*> drawn = {&scene.command, &scene.friction, &scene.estimate};
+  if (scene.load_friction) drawn.push_back(&*scene.load_friction);
+  for (const Arrow* arrow : drawn) {
     const double half = 0.5 * arrow->thickness;
     const double x0 = std::min(arrow->x0, arrow->x0 + arrow->length);
     const double x1 = std::max(arrow->x0, arrow->x0 + arrow->length);
@@ -321,7 +336,9 @@ void SceneBuilder::build_labels(int index, const LaneScene& scene, Painter2D& ov
     taken.push_back(*spot);
   };
   label("u", scene.command.force, scene.command);
-  label("F", scene.now.F, scene.friction);
+  // on a two-mass rig the motor's friction and the load's, each at its body
+  label(scene.load_friction ? "F_m" : "F", -scene.friction.force, scene.friction);
+  if (scene.load_friction) label("F_l", -scene.load_friction->force, *scene.load_friction);
   label("F\u0302", scene.now.F_hat, scene.estimate);
 
   over.quad(rect.x, rect.y, title_right, title_bottom, rgba8(kFrameBackground, 0.7));

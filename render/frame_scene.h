@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,9 @@ struct LaneScene {
   // forces on the slider, stacked above it: the command as it reaches the body and the
   // friction on the body (-F: it opposes motion) and its estimate (-F̂)
   Arrow command;
-  Arrow friction;
+  Arrow friction;  // on a two-mass rig: the motor's (-F_motor)
   Arrow estimate;
+  std::optional<Arrow> load_friction;  // a two-mass rig's load: -F_load, at the load body
   std::array<int, 2> chart_columns{};  // of the position and friction chart: see chart_columns
   Mesh3D mesh;                         // everything above, with rail, base plate and scale
 };

@@ -22,8 +22,9 @@ std::array<double TraceRow::*, kTraceColumns.size()> row_fields() {
 }
 
 std::array<double TraceRow::*, kTraceExtraColumns.size()> extra_fields() {
-  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas,  &TraceRow::v_meas,
-          &TraceRow::p_motor,    &TraceRow::p_load,      &TraceRow::x_anchor};
+  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas,
+          &TraceRow::v_meas,     &TraceRow::p_motor,     &TraceRow::p_load,
+          &TraceRow::F_motor,    &TraceRow::F_load,      &TraceRow::x_anchor};
 }
 
 std::vector<std::string_view> split(std::string_view line) {

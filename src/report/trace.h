@@ -30,7 +30,9 @@ struct TraceRow {
   double v = 0;          // velocity, m/s
   double u = 0;          // controller force command before the delay, N
   double u_delayed = 0;  // command as it reaches the body, N
-  double F = 0;          // friction force acting on the body (opposes motion), N
+  double F = 0;          // friction force acting on the body (opposes motion), N; on a
+                         // two-mass rig on both bodies, F_motor + F_load (what F_hat
+                         // estimates on the rigid model)
   double F_hat = 0;      // observer's friction estimate at t, N
   double a_hat = 0;      // observer's Coulomb level estimate, N
   double d = 0;          // external disturbance force, N
@@ -42,6 +44,8 @@ struct TraceRow {
   double v_meas = 0;       // velocity the controller and observer use, m/s
   double p_motor = 0;      // a two-mass rig's motor position, m
   double p_load = 0;       // a two-mass rig's load position, m
+  double F_motor = 0;      // a two-mass rig's friction on the motor, N
+  double F_load = 0;       // a two-mass rig's friction on the load, N
   double x_anchor = 0;     // where the anchor spring is relaxed, anchor + rest length, m
 };
 
@@ -53,15 +57,17 @@ inline constexpr std::array<std::string_view, 13> kTraceColumns = {
 using TraceExtras = unsigned;
 inline constexpr TraceExtras kTraceLimiter = 1;  // limiter_in, limiter_out
 inline constexpr TraceExtras kTraceSensor = 2;   // p_meas, v_meas
-inline constexpr TraceExtras kTraceLoad = 4;     // p_motor, p_load
+inline constexpr TraceExtras kTraceLoad = 4;     // p_motor, p_load, F_motor, F_load
 inline constexpr TraceExtras kTraceAnchor = 8;   // x_anchor
 inline constexpr std::array<TraceExtras, 4> kTraceGroups = {kTraceLimiter, kTraceSensor, kTraceLoad,
                                                             kTraceAnchor};
-inline constexpr std::array<std::string_view, 7> kTraceExtraColumns = {
-    "limiter_in", "limiter_out", "p_meas", "v_meas", "p_motor", "p_load", "x_anchor"};
+inline constexpr std::array<std::string_view, 9> kTraceExtraColumns = {
+    "limiter_in", "limiter_out", "p_meas", "v_meas",  "p_motor",
+    "p_load",     "F_motor",     "F_load", "x_anchor"};
 // the group of each extra column
-inline constexpr std::array<TraceExtras, 7> kTraceExtraGroup = {
-    kTraceLimiter, kTraceLimiter, kTraceSensor, kTraceSensor, kTraceLoad, kTraceLoad, kTraceAnchor};
+inline constexpr std::array<TraceExtras, 9> kTraceExtraGroup = {
+    kTraceLimiter, kTraceLimiter, kTraceSensor, kTraceSensor, kTraceLoad,
+    kTraceLoad,    kTraceLoad,    kTraceLoad,   kTraceAnchor};
 
 struct Trace {
   std::vector<TraceRow> rows;

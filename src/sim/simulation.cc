@@ -71,6 +71,11 @@ bool Simulation::tick(report::TraceSink& sink) {
 
   rig_->step(row.u_delayed + row.F_comp + row.d);
   row.F = rig_->last_friction();
+  if (setup_.rig.two_mass.active()) {
+    row.F_motor = rig_->last_motor_friction();
+    row.F_load = rig_->last_load_friction();
+    row.F = row.F_motor + row.F_load;
+  }
   last_u_ = row.u;
   last_u_delayed_ = row.u_delayed;
   // a spring or a load adds force the stall verdict does not see: no verdict then

@@ -160,6 +160,25 @@ TEST(TwoMassRig, TheEncoderReadsItsSideAndEachBodyHasItsFriction) {
   EXPECT_EQ(rig.last_load_friction(), 0.5);  // sliding forward: Coulomb level
 }
 
+// the trace gives each body's friction and F their sum (what the rigid-model observer
+// estimates): a 5 N open-loop drive, Coulomb 0.3 N on the motor and 0.5 N on the load, so
+// both slide forward at their Coulomb levels once the start's ringing has passed
+TEST(TwoMassRig, TheTraceGivesEachBodysFrictionAndTheirSumAsF) {
+  const scenario::Scenario s = testing::load_scenario(
+      "[scenario]\nrig = " + testing::kSourceDir +
+      "/models/two_mass_rig.ini\nduration = 5\n[controller]\ntype = open_loop\n"
+      "[drive]\namplitude = 5\n[observer]\nenabled = false\n[friction]\nmodel = coulomb\n"
+      "a_c = 0.3\n[load_friction]\nmodel = coulomb\na_c = 0.5\n[plant]\ndelay = 0\n");
+  const sim::RunResult run = testing::run(s);
+  ASSERT_EQ(run.trace.extras, report::kTraceLoad);
+  for (const report::TraceRow& row : run.trace.rows) {
+    ASSERT_EQ(row.F, row.F_motor + row.F_load) << row.t;
+    if (row.t < 4) continue;
+    EXPECT_EQ(row.F_motor, 0.3) << row.t;
+    EXPECT_EQ(row.F_load, 0.5) << row.t;
+  }
+}
+
 TEST(TwoMassRig, RefusesAMissingLoadFrictionAndATooStiffCoupling) {
   EXPECT_THROW(sim::Rig(two_mass(), model("none")), std::invalid_argument);
   sim::TwoMassSpec stiff{.load_mass = 1.0, .stiffness = 3e6};  // w_r dt = 2.4
