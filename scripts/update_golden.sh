@@ -6,8 +6,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  source "$here/scripts/cmake_env.sh"
+  configure "$build" -DCMAKE_BUILD_TYPE=Release
 fi
-cmake --build "$build" -j"$(nproc)" --target golden_trace_test
-UPDATE_GOLDEN=1 "$build/tests/golden_trace_test" --gtest_filter='GoldenTraces.UpdateRewritesTheDataFileOnRequest'
+cmake --build "$build" -j"$(nproc)" --target sim_tests
+UPDATE_GOLDEN=1 "$build/tests/sim_tests" --gtest_filter='GoldenTraces.UpdateRewritesTheDataFileOnRequest'
 git -C "$here" diff --stat -- tests/golden/traces.txt || true

@@ -18,34 +18,56 @@ const std::string& sliderlab_binary_path() {
 add_library(sliderlab_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cc)
 target_include_directories(sliderlab_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# Every *_test.cc below tests/ is one test binary; the scenario folder is handed to them.
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-if(NOT TARGET sliderlab_render)
-  list(FILTER test_sources EXCLUDE REGEX "/render/")
+# The headers nearly every test reads, compiled once per suite (GoogleTest alone is about a
+# second of each test file's compile time); test_paths.h is in it, so it reaches every file.
+set(sliderlab_test_pch <algorithm> <cmath> <filesystem> <fstream> <optional> <sstream>
+    <stdexcept> <string> <vector> <gtest/gtest.h> ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.h)
+
+# One test executable per folder of tests/ (every *_test.cc in it), linking the libraries
+# its tests use and nothing above them. Only the suites that start the sliderlab binary
+# wait for it (NEEDS_BINARY); COST starts the suites with the longest tests first (ctest
+# runs the highest first), since a fresh build folder has no timings of its own.
+function(sliderlab_test_suite folder)
+  cmake_parse_arguments(arg "NEEDS_BINARY" "COST" "LIBRARIES;PCH" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  set(suite ${folder}_tests)
+  add_executable(${suite} ${sources})
+  target_include_directories(${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${suite} PRIVATE sliderlab_warnings ${arg_LIBRARIES}
+                        sliderlab_test_paths GTest::gtest GTest::gtest_main)
+  target_precompile_headers(${suite} PRIVATE ${sliderlab_test_pch} ${arg_PCH})
+  # test code is mostly GoogleTest's assertion macros, which -O3 spends twice -O1's time
+  # on; the libraries under test keep the build type's flags
+  target_compile_options(${suite} PRIVATE $<$<CONFIG:Release>:-O1>)
+  if(arg_NEEDS_BINARY)
+    add_dependencies(${suite} sliderlab)
+  endif()
+  if(NOT arg_COST)
+    set(arg_COST 0)
+  endif()
+  gtest_discover_tests(${suite} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" COST
+                       ${arg_COST})
+endfunction()
+
+set(scenario_pch ${CMAKE_CURRENT_SOURCE_DIR}/test_support.h)
+sliderlab_test_suite(util LIBRARIES sliderlab_util)
+sliderlab_test_suite(friction LIBRARIES sliderlab_friction)
+sliderlab_test_suite(report LIBRARIES sliderlab_report)
+sliderlab_test_suite(control LIBRARIES sliderlab_control sliderlab_scenario PCH ${scenario_pch})
+sliderlab_test_suite(sim LIBRARIES sliderlab_sim sliderlab_scenario PCH ${scenario_pch} COST 20)
+sliderlab_test_suite(scenario LIBRARIES sliderlab_scenario NEEDS_BINARY PCH ${scenario_pch}
+                     COST 20)
+sliderlab_test_suite(sweep LIBRARIES sliderlab_sweep PCH ${scenario_pch})
+sliderlab_test_suite(check LIBRARIES sliderlab_check PCH ${scenario_pch})
+set(cli_libraries sliderlab_cli)
+if(TARGET sliderlab_render)
+  # the render command runs in process here, as sliderlab-render runs it
+  set(cli_libraries sliderlab_render_entry)
+  sliderlab_test_suite(render LIBRARIES sliderlab_render_entry NEEDS_BINARY
+                       PCH ${scenario_pch} COST 50)
 endif()
-# The longest binaries start first (ctest runs the highest COST first): a fresh build folder
-# has no timing data of its own, and a long test started last would run alone at the end.
-set(long_running_tests hostile_catalogue_test measured_run_test check_command_test
-                       report_command_test render_entry_test signal_exit_test sweep_command_test)
-foreach(source ${test_sources})
-  get_filename_component(stem ${source} NAME_WE)
-  set(test_cost 0)
-  if(stem IN_LIST long_running_tests)
-    set(test_cost 100)
-  endif()
-  add_executable(${stem} ${source})
-  target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${stem} PRIVATE sliderlab_warnings sliderlab_scenario sliderlab_report
-                        sliderlab_cli sliderlab_test_paths GTest::gtest GTest::gtest_main)
-  target_compile_options(${stem} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.h)
-  if(TARGET sliderlab_render)
-    target_link_libraries(${stem} PRIVATE sliderlab_render_entry)
-    target_compile_definitions(${stem} PRIVATE SLIDERLAB_HAVE_RENDER=1)
-  endif()
-  add_dependencies(${stem} sliderlab)
-  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" COST
-                       ${test_cost})
-endforeach()
+sliderlab_test_suite(cli LIBRARIES ${cli_libraries} NEEDS_BINARY PCH ${scenario_pch} COST 50)
+sliderlab_test_suite(hostile LIBRARIES sliderlab_util NEEDS_BINARY COST 100)
 
 # Sweeps and runs over many processes, for real: a local single-node Slurm cluster (root,
 # Debian slurm-wlm and munge) and GNU parallel, checked byte for byte against one process.

@@ -50,8 +50,10 @@ struct GoldenCase {
   // a test name: the file's stem, then the values of the keys
   std::string name() const {
     std::string n = fs::path(scenario).stem().string();
-    for (const std::string& argument : command_line)
-      n += "_" + argument.substr(argument.find('=') + 1);
+    for (const std::string& argument : command_line) {
+      n += '_';  // appended apart: GCC 12 warns falsely on "_" + string here (bug 105329)
+      n += argument.substr(argument.find('=') + 1);
+    }
     std::replace_if(
         n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
         '_');
