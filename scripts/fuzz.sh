@@ -19,15 +19,10 @@ jobs=${FUZZ_JOBS:-$(nproc)}
 targets=("$@")
 ((${#targets[@]})) || targets=(scenario_load_fuzz coefficient_fuzz trace_read_fuzz)
 
-"$here/scripts/deps.sh"
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-export CCACHE_BASEDIR="$here"
-# these builds carry debug info, for which ccache also hashes the build folder's absolute
-# path unless told not to: without this a fresh clone rebuilds them whole
-export CCACHE_NOHASHDIR=1
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DSLIDERLAB_FUZZ=ON -DSLIDERLAB_WERROR=ON "${launcher[@]}" >/dev/null
+"$here/scripts/deps.sh" test
+source "$here/scripts/cmake_env.sh"
+configure "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DSLIDERLAB_FUZZ=ON -DSLIDERLAB_WERROR=ON
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 
 # seeds: whole scenario and rig files; for the scenario loader also a file with command-line

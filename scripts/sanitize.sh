@@ -5,19 +5,14 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${SANITIZE_BUILD_DIR:-$here/build-asan}
-"$here/scripts/deps.sh"
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-export CCACHE_BASEDIR="$here"
-# these builds carry debug info, for which ccache also hashes the build folder's absolute
-# path unless told not to: without this a fresh clone rebuilds them whole
-export CCACHE_NOHASHDIR=1
+"$here/scripts/deps.sh" test
+source "$here/scripts/cmake_env.sh"
 # children (the sliderlab binary the tests start, sliderlab-render) inherit these
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$here/tests/sanitizers/lsan.supp:print_suppressions=0
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DSLIDERLAB_SANITIZE=ON \
-  -DSLIDERLAB_WERROR=ON -DSLIDERLAB_BENCH=OFF "${launcher[@]}" >/dev/null
+configure "$build" -DCMAKE_BUILD_TYPE=Sanitize -DSLIDERLAB_SANITIZE=ON -DSLIDERLAB_WERROR=ON \
+  -DSLIDERLAB_BENCH=OFF
 cmake --build "$build" -j"$(nproc)"
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" --timeout "${SANITIZE_TEST_TIMEOUT:-900}" "$@"

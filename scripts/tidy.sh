@@ -8,9 +8,10 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${TIDY_BUILD_DIR:-$here/build}
-"$here/scripts/deps.sh"
+"$here/scripts/deps.sh" test
 if [[ ! -f $build/compile_commands.json ]]; then
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSLIDERLAB_WERROR=ON >/dev/null
+  source "$here/scripts/cmake_env.sh"
+  configure "$build" -DCMAKE_BUILD_TYPE=Release -DSLIDERLAB_WERROR=ON
 fi
 # --foreground keeps it in the caller's process group, so a stage limit stops it too
 timeout --foreground --kill-after=30 "${TIDY_TIMEOUT:-1200}" \
