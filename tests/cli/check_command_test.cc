@@ -117,9 +117,9 @@ TEST_F(CheckCommand, AnUnknownCaseIsOneLineNamingTheFileAndTheCase) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// the README's table between its markers is `sliderlab check scenarios/thesis --markdown`
+// docs/thesis.md's table between its markers is `sliderlab check scenarios/thesis --markdown`
 TEST_F(CheckCommand, TheReadmeTableIsTheGeneratedOne) {
-  const std::string readme = testing::slurp(SLIDERLAB_SOURCE_DIR + "/README.md");
+  const std::string readme = testing::slurp(SLIDERLAB_SOURCE_DIR + "/docs/thesis.md");
   const std::string begin = "<!-- check-table:begin -->\n", end = "<!-- check-table:end -->";
   const size_t from = readme.find(begin), to = readme.find(end);
   ASSERT_NE(from, std::string::npos);
