@@ -1,5 +1,6 @@
 // `sliderlab keys`: every scenario key with its default, unit and meaning, one per line,
-// straight from the key table that also feeds the parser and the run record.
+// straight from the key table that also feeds the parser and the run record; `--markdown`
+// gives the same as the reference page docs/reference/keys.md.
 #pragma once
 
 #include <string>
@@ -7,7 +8,8 @@
 
 namespace sliderlab::cli {
 
-// args are the words after "keys" (none, or --help); throws UsageError for any other.
+// args are the words after "keys" (none, --markdown or --help); throws UsageError for any
+// other.
 int keys_main(const std::vector<std::string>& args);
 
 }  // namespace sliderlab::cli

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "cli/cli_support.h"
@@ -219,6 +220,29 @@ TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
   EXPECT_NE(r.out.find("plant.mass"), std::string::npos);
   EXPECT_NE(r.out.find("kg"), std::string::npos);
   EXPECT_NE(r.out.find("observer.compensation"), std::string::npos);
+}
+
+// docs/reference/keys.md is `sliderlab keys --markdown`, with a row for every key listed
+TEST_F(Cli, TheKeyReferenceIsTheGeneratedOne) {
+  const Result markdown = sliderlab("keys --markdown");
+  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
+  std::ifstream in(SLIDERLAB_SOURCE_DIR + "/docs/reference/keys.md", std::ios::binary);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(page, markdown.out) << "regenerate with: build/sliderlab keys --markdown "
+                                   ">docs/reference/keys.md";
+  const Result plain = sliderlab("keys");
+  ASSERT_EQ(plain.exit_code, 0);
+  std::istringstream lines(plain.out);
+  std::string line;
+  std::getline(lines, line);  // the heading
+  int listed = 0;
+  while (std::getline(lines, line) && !line.empty()) {
+    ++listed;
+    const std::string key = line.substr(0, line.find(' '));
+    EXPECT_NE(markdown.out.find("| `" + key + "` |"), std::string::npos) << key;
+  }
+  EXPECT_GT(listed, 100);
+  EXPECT_EQ(sliderlab("keys --markdown extra").exit_code, 2);
 }
 
 }  // namespace
