@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/claim.h"
+#include "report/metric_table.h"
 #include "report/metrics.h"
 
 namespace sliderlab::check {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "check/sweep_summary.h"
-#include "sweep/sweep_table.h"
+#include "report/metric_table.h"
 
 namespace sliderlab::check {
 
@@ -143,22 +143,15 @@ std::optional<std::string> name_problem(const std::string& name, const ClaimScop
 }  // namespace
 
 const std::vector<std::string>& claim_metrics() {
-  return sweep::metric_columns();
+  static const std::vector<std::string> names = report::metric_names(report::kColumns);
+  return names;
 }
 
 std::map<std::string, double> metric_values(const report::Metrics& metrics) {
-  // a sweep row is the one place every metric becomes text; its cells read back exactly
-  const std::vector<std::string> cells = sweep::split_cells(sweep::row_line(0, {}, metrics));
   std::map<std::string, double> values;
-  for (size_t i = 0; i < claim_metrics().size(); ++i) {
-    const std::string& cell = cells.at(i + 1);
-    std::string text = cell;
-    if (!text.empty() && text.back() == '\n') text.pop_back();
-    values[claim_metrics()[i]] = text.empty()      ? NAN
-                                 : text == "true"  ? 1.0
-                                 : text == "false" ? 0.0
-                                                   : std::strtod(text.c_str(), nullptr);
-  }
+  for (const report::MetricSpec& spec : report::metric_table())
+    if (spec.outputs & report::kColumns)
+      values[spec.name] = report::claim_value(spec.value(metrics));
   return values;
 }
 

@@ -3,8 +3,8 @@
 //   "compensated.iae <= 0.5 * uncompensated.iae" + each case's metrics
 //     → [names checked against the cases and the metric set] → holds?, margin
 //
-// Names are CASE.METRIC: a case of the scenario and a metric of a sweep row
-// (sweep::metric_columns(): iae, steady_state_error, settled, diverged, ...);
+// Names are CASE.METRIC: a case of the scenario and a metric of the CSV columns of the
+// metric table (report/metric_table.h: iae, steady_state_error, settled, diverged, ...);
 // IMPORT.CASE.METRIC: a case of the scenario file an `[import IMPORT]` section names, run
 // with that file's keys; SWEEP.METRIC.STAT: a statistic of a metric over the points of a
 // `[sweep SWEEP]` section (sweep_summary.h: min, max, mean, count, increasing,

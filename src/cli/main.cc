@@ -15,6 +15,7 @@
 #include "cli/guarded.h"
 #include "cli/keys_command.h"
 #include "cli/merge_command.h"
+#include "cli/metrics_command.h"
 #include "cli/render_command.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
@@ -34,7 +35,7 @@ constexpr Command kCommands[] = {
     {"run", run_main},         {"compare", compare_main}, {"sweep", sweep_main},
     {"keys", keys_main},       {"design", design_main},   {"friction", friction_main},
     {"analyze", analyze_main}, {"merge", merge_main},     {"report", report_main},
-    {"check", check_main},
+    {"check", check_main},     {"metrics", metrics_main},
 #ifdef SLIDERLAB_HAVE_RENDER
     {"render", render_main},
 #endif
@@ -58,6 +59,7 @@ void print_help() {
          "  render DIR...     replay run folders (or a compare folder) to PNG frames and mp4\n"
 #endif
          "  keys              every scenario key with its default, unit and meaning\n"
+         "  metrics           every metric of a run with its unit, kind and meaning\n"
          "\n`sliderlab COMMAND --help` describes a command; `sliderlab --version` the build.\n";
 }
 

@@ -13,6 +13,7 @@
 #include "cli/command_line.h"
 #include "cli/compare_command.h"
 #include "cli/sweep_command.h"
+#include "report/metric_table.h"
 #include "report/plot.h"
 #include "util/interrupt.h"
 #ifdef SLIDERLAB_HAVE_RENDER
@@ -201,14 +202,7 @@ void render_video(const ReportExperiment& e, const fs::path& out, const ReportRu
 }  // namespace
 
 report::Table metrics_table(const std::string& comparison_csv) {
-  static const std::vector<std::string> kShown = {"iae",
-                                                  "ise",
-                                                  "settling_time_2pct",
-                                                  "overshoot_pct",
-                                                  "steady_state_error",
-                                                  "max_tail_error",
-                                                  "u_rms",
-                                                  "diverged"};
+  static const std::vector<std::string> kShown = report::metric_names(report::kReport);
   const std::vector<std::vector<std::string>> rows = csv_rows(comparison_csv);
   report::Table table;
   if (rows.empty()) return table;

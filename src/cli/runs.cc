@@ -9,6 +9,7 @@
 #include "cli/output_folder.h"
 #include "cli/render_command.h"
 #include "report/comparison.h"
+#include "report/metric_table.h"
 #include "report/plot.h"
 #include "scenario/build.h"
 #include "scenario/describe.h"

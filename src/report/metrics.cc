@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <unsupported/Eigen/FFT>
 
@@ -277,39 +276,6 @@ Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double refere
   for (size_t i = 0; i < rows.size(); ++i)
     accumulator.add(rows[i], plan.breakaway ? breakaway[i] : 0.0);
   return *accumulator.finish();
-}
-
-std::string metrics_json(const Metrics& m) {
-  using json = nlohmann::ordered_json;
-  const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : nullptr; };
-  json j;
-  j["tracked"] = util::enum_name(m.tracked);
-  j["iae"] = m.iae;
-  j["ise"] = m.ise;
-  j["settling_time_2pct"] = optional(m.settling_time_2pct);
-  j["overshoot_pct"] = optional(m.overshoot_pct);
-  j["steady_state_error"] = m.steady_state_error;
-  j["max_tail_error"] = m.max_tail_error;
-  j["steady_state_error_delayed"] = m.steady_state_error_delayed;
-  j["final_error"] = m.final_error;
-  j["duration"] = m.duration;
-  j["diverged"] = m.diverged;
-  if (m.diverged) j["divergence"] = m.divergence;
-  j["settled"] = m.settled ? json(*m.settled) : nullptr;
-  if (m.settled && !*m.settled) j["not_settled"] = m.not_settled;
-  j["tail_error_pp"] = m.tail_error_pp;
-  j["tail_velocity_pp"] = m.tail_velocity_pp;
-  j["tail_u_pp"] = m.tail_u_pp;
-  j["tail_f_hat_pp"] = m.tail_f_hat_pp;
-  j["tail_error_frequency_hz"] = optional(m.tail_error_frequency_hz);
-  j["u_rms"] = m.u_rms;
-  j["u_peak"] = m.u_peak;
-  j["u_total_variation"] = m.u_total_variation;
-  j["breakaway_force"] = m.breakaway_force;
-  j["peak_applied_force"] = m.peak_applied_force;
-  j["stalled"] = m.stalled;
-  if (m.stalled) j["stall"] = m.stall;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace sliderlab::report

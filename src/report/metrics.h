@@ -177,6 +177,5 @@ Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double refere
                         const std::vector<double>& breakaway = {});
 // dominant frequency of evenly spaced samples, Hz, as tail_error_frequency_hz above
 std::optional<double> dominant_frequency(std::vector<double> samples, double dt);
-std::string metrics_json(const Metrics& metrics);  // one JSON object, keys as above
 
 }  // namespace sliderlab::report

@@ -1,13 +1,11 @@
 #include "sweep/sweep_table.h"
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <variant>
 
+#include "report/metric_table.h"
 #include "sweep/sweep_error.h"
-#include "util/decimal.h"
 
 namespace sliderlab::sweep {
 namespace {
@@ -24,60 +22,8 @@ std::string readable(const std::string& cell) {
 
 }  // namespace
 
-namespace {
-
-using report::Metrics;
-using Field = std::variant<double Metrics::*, std::optional<double> Metrics::*, bool Metrics::*,
-                           std::optional<bool> Metrics::*>;
-
-// every metric a sweep keeps, in CSV order; diverged last
-const std::array<std::pair<const char*, Field>, 21> kColumns = {{
-    {"iae", &Metrics::iae},
-    {"ise", &Metrics::ise},
-    {"settling_time_2pct", &Metrics::settling_time_2pct},
-    {"overshoot_pct", &Metrics::overshoot_pct},
-    {"steady_state_error", &Metrics::steady_state_error},
-    {"max_tail_error", &Metrics::max_tail_error},
-    {"steady_state_error_delayed", &Metrics::steady_state_error_delayed},
-    {"final_error", &Metrics::final_error},
-    {"settled", &Metrics::settled},
-    {"tail_error_pp", &Metrics::tail_error_pp},
-    {"tail_velocity_pp", &Metrics::tail_velocity_pp},
-    {"tail_u_pp", &Metrics::tail_u_pp},
-    {"tail_f_hat_pp", &Metrics::tail_f_hat_pp},
-    {"tail_error_frequency_hz", &Metrics::tail_error_frequency_hz},
-    {"u_rms", &Metrics::u_rms},
-    {"u_peak", &Metrics::u_peak},
-    {"u_total_variation", &Metrics::u_total_variation},
-    {"breakaway_force", &Metrics::breakaway_force},
-    {"peak_applied_force", &Metrics::peak_applied_force},
-    {"stalled", &Metrics::stalled},
-    {"diverged", &Metrics::diverged},
-}};
-
-// one cell: a shortest decimal, true/false, or nothing for an empty optional
-struct AppendCell {
-  std::string& line;
-  const Metrics& m;
-  void operator()(double Metrics::*f) const { util::append_shortest_decimal(line, m.*f); }
-  void operator()(std::optional<double> Metrics::*f) const {
-    if (m.*f) util::append_shortest_decimal(line, *(m.*f));
-  }
-  void operator()(bool Metrics::*f) const { line += m.*f ? "true" : "false"; }
-  void operator()(std::optional<bool> Metrics::*f) const {
-    if (m.*f) line += *(m.*f) ? "true" : "false";
-  }
-};
-
-}  // namespace
-
 const std::vector<std::string>& metric_columns() {
-  static const std::vector<std::string> columns = [] {
-    std::vector<std::string> names;
-    names.reserve(std::size(kColumns));
-    for (const auto& [name, field] : kColumns) names.push_back(name);
-    return names;
-  }();
+  static const std::vector<std::string> columns = report::metric_names(report::kColumns);
   return columns;
 }
 
@@ -90,14 +36,12 @@ std::string header_line(const std::vector<std::string>& keys,
   return line + "\n";
 }
 
-std::string row_line(size_t point, const std::vector<std::string>& values, const Metrics& m,
+std::string row_line(size_t point, const std::vector<std::string>& values, const report::Metrics& m,
                      const std::vector<std::string>& extra_cells) {
   std::string line = std::to_string(point);
   for (const std::string& value : values) line += "," + value;
-  for (const auto& [name, field] : kColumns) {
-    line += ',';
-    std::visit(AppendCell{line, m}, field);
-  }
+  for (const report::MetricSpec& spec : report::metric_table())
+    if (spec.outputs & report::kColumns) line += "," + report::csv_cell(spec.value(m));
   for (const std::string& cell : extra_cells) line += "," + cell;
   return line + "\n";
 }

@@ -245,5 +245,19 @@ TEST_F(Cli, TheKeyReferenceIsTheGeneratedOne) {
   EXPECT_EQ(sliderlab("keys --markdown extra").exit_code, 2);
 }
 
+// docs/reference/metrics.md is `sliderlab metrics --markdown`
+TEST_F(Cli, TheMetricReferenceIsTheGeneratedOne) {
+  const Result markdown = sliderlab("metrics --markdown");
+  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
+  std::ifstream in(SLIDERLAB_SOURCE_DIR + "/docs/reference/metrics.md", std::ios::binary);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(page, markdown.out) << "regenerate with: build/sliderlab metrics --markdown "
+                                   ">docs/reference/metrics.md";
+  const Result plain = sliderlab("metrics");
+  ASSERT_EQ(plain.exit_code, 0);
+  EXPECT_NE(plain.out.find("iae "), std::string::npos);
+  EXPECT_EQ(sliderlab("metrics extra").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace sliderlab

@@ -16,6 +16,7 @@
 #include "cli/report_sections.h"
 #include "cli/sweep_command.h"
 #include "report/html_page.h"
+#include "report/metric_table.h"
 #include "report/plot.h"
 #include "scenario/load.h"
 #include "sweep/point_measure.h"

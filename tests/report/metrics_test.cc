@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "report/metric_table.h"
+
 namespace sliderlab::report {
 namespace {
 

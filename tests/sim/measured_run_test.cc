@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "report/metric_table.h"
 #include "report/plot.h"
 #include "scenario/cases.h"
 #include "scenario/scenario.h"

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/metric_table.h"
 #include "report/metrics.h"
 #include "test_support.h"
 
