@@ -102,6 +102,8 @@ const std::vector<MetricSpec>& metric_table() {
       {"u_peak", "N", "largest |u| over the run", "", K::number, kEvery, &get<&Metrics::u_peak>},
       {"u_total_variation", "N", "sum of |u_k - u_{k-1}| over the run", "", K::number, kEvery,
        &get<&Metrics::u_total_variation>},
+      {"peak_velocity", "m/s", "largest |v| over the run", "", K::number, kEvery,
+       &get<&Metrics::peak_velocity>},
       {"breakaway_force", "N", "the largest break-away force of the rig's friction in the run", "",
        K::number, kEvery, &get<&Metrics::breakaway_force>},
       {"peak_applied_force", "N",

@@ -153,6 +153,7 @@ void MetricsAccumulator::add(const TraceRow& row, double breakaway) {
   }
   sum_squares_ += row.u * row.u;
   u_peak_ = std::max(u_peak_, std::abs(row.u));
+  peak_velocity_ = std::max(peak_velocity_, std::abs(row.v));
   if (!stall_given_) stall_.add(row, breakaway);
   if (rows_ == 0) settled_from_ = row.t;
   if (std::abs(e) > band_)
@@ -245,6 +246,7 @@ std::optional<Metrics> MetricsAccumulator::finish() {
   m.duration = static_cast<double>(rows_) * dt_;
   m.final_error = final_error_;
   m.u_peak = u_peak_;
+  m.peak_velocity = peak_velocity_;
   m.u_total_variation = u_total_variation_;
   m.u_rms = std::sqrt(sum_squares_ / static_cast<double>(rows_));
   if (plan_.breakaway || stall_given_) stall_.apply(m);

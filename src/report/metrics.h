@@ -22,7 +22,7 @@
 //                       by a parabola through the peak bin and its neighbours (empty when
 //                       that residual is exactly zero or the tail has under 8 rows)
 // Effort over the whole run: u_rms = sqrt(mean u^2), u_peak = max |u|,
-//   u_total_variation = sum |u_k - u_{k-1}|.
+//   u_total_variation = sum |u_k - u_{k-1}|; peak_velocity = max |v|.
 // settled (empty without a final step reference): the error stays inside the 2 % band
 //   from some row to the end AND the tail is quiet: tail p-p of e <= 2 % of |final
 //   reference| and tail p-p of u and of F_hat each <= kQuietForceFraction of the force
@@ -85,6 +85,7 @@ struct Metrics {
   double u_rms = 0;
   double u_peak = 0;
   double u_total_variation = 0;
+  double peak_velocity = 0;  // max |v| over the run, m/s
   // settling and stall
   std::optional<bool> settled;
   std::string not_settled;
@@ -159,6 +160,7 @@ class MetricsAccumulator : public TraceSink {
   std::vector<double> recent_references_;  // the last lag references, a ring
   double previous_t_ = 0, previous_e_ = 0, previous_u_ = 0, last_reference_ = 0;
   double iae_ = 0, ise_ = 0, sum_squares_ = 0, u_peak_ = 0, u_total_variation_ = 0;
+  double peak_velocity_ = 0;
   StallWatch stall_;
   bool stall_given_ = false;
   long last_outside_ = -1;           // last row outside the band

@@ -172,6 +172,15 @@ TEST(Metrics, VelocityModeMeasuresTheVelocityColumnsOnly) {
   EXPECT_EQ(v.final_error, p.final_error);
 }
 
+TEST(Metrics, PeakVelocityIsTheLargestSpeedEitherWay) {
+  // v = 0.3 sin(2 pi t / 2.5) - 0.1: its extremes are +0.2 and -0.4 m/s, reached at
+  // t = 0.625 + 2.5 k and 1.875 + 2.5 k s, which are rows of the 1/64 s grid
+  Trace trace = position_trace(kUnitStep, [](double) { return 0.0; });
+  for (TraceRow& row : trace.rows) row.v = 0.3 * std::sin(2 * M_PI * row.t / 2.5) - 0.1;
+  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  EXPECT_NEAR(m.peak_velocity, 0.4, kRounding);
+}
+
 TEST(Metrics, EmptyTraceHasZeroMetrics) {
   const Metrics m = compute_metrics(Trace{}, TrackedSignal::position);
   EXPECT_EQ(m.iae, 0.0);
