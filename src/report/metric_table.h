@@ -36,14 +36,14 @@ enum MetricOutput : unsigned {
 using MetricValue = std::variant<std::monostate, double, bool, std::string>;
 
 struct MetricSpec {
-  const char* name;     // as in metrics.json and CSV headers
-  const char* unit;     // SI; "e" stands for the tracked error's unit (m, or m/s in
-                        // velocity mode); "" for flags, text and counts
-  const char* meaning;  // one line
-  const char* heading;  // the column heading of comparison.md ("" when not in kTable)
-  MetricKind kind;
-  unsigned outputs;
-  MetricValue (*value)(const Metrics&);
+  const char* name = "";     // as in metrics.json and CSV headers
+  const char* unit = "";     // SI; "e" stands for the tracked error's unit (m, or m/s in
+                             // velocity mode); "" for flags, text and counts
+  const char* meaning = "";  // one line
+  const char* heading = "";  // the column heading of comparison.md ("" when not in kTable)
+  MetricKind kind = MetricKind::number;
+  unsigned outputs = 0;
+  MetricValue (*value)(const Metrics&) = nullptr;
   // a table's cell when the value is none but the run was judged for settling: the
   // settling time of a run that never settled reads "not settled", not "-"
   const char* unjudged_cell = nullptr;
