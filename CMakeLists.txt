@@ -79,9 +79,10 @@ endfunction()
 # util: number formatting, atomic files, child processes, the named registry; under everything
 find_package(Threads REQUIRED)
 sliderlab_library(sliderlab_util src/util Threads::Threads)
-sliderlab_library(sliderlab_control src/control sliderlab_util Eigen3::Eigen)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 sliderlab_library(sliderlab_friction src/friction sliderlab_util PkgConfig::MUPARSER)
+# control: fixed compensation evaluates the identified friction model
+sliderlab_library(sliderlab_control src/control sliderlab_util sliderlab_friction Eigen3::Eigen)
 # report writes what friction computes (its curves) as CSV
 sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction Eigen3::Eigen
                   nlohmann_json::nlohmann_json)
@@ -111,7 +112,8 @@ endif()
 
 # the commands as a library (tests call them in process), main.cc alone as the executable
 file(GLOB cli_sources CONFIGURE_DEPENDS src/cli/*.cc)
-list(FILTER cli_sources EXCLUDE REGEX "/main\\.cc$")
+# main.cc is the executable; render_entry.cc and render_main.cc are sliderlab-render's
+list(FILTER cli_sources EXCLUDE REGEX "/(main|render_entry|render_main)\\.cc$")
 add_library(sliderlab_cli STATIC ${cli_sources})
 target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings
@@ -120,6 +122,18 @@ if(TARGET sliderlab_render)
   # only the checks: the drawing runs in sliderlab-render, started beside sliderlab
   target_link_libraries(sliderlab_cli PUBLIC sliderlab_render_check)
   target_compile_definitions(sliderlab_cli PUBLIC SLIDERLAB_HAVE_RENDER=1)
+endif()
+if(TARGET sliderlab_render)
+  # `render` and `lanes` as commands (tests call them in process), and the executable
+  # sliderlab starts beside itself to run them: the only command code that links OSMesa
+  add_library(sliderlab_render_entry STATIC src/cli/render_entry.cc)
+  target_link_libraries(sliderlab_render_entry PUBLIC sliderlab_render sliderlab_cli
+                        PRIVATE sliderlab_warnings)
+  add_executable(sliderlab-render src/cli/render_main.cc)
+  target_link_libraries(sliderlab-render PRIVATE sliderlab_warnings sliderlab_render_entry)
+  # beside sliderlab, where it looks for it (as installed)
+  set_target_properties(sliderlab-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                    ${PROJECT_BINARY_DIR})
 endif()
 add_executable(sliderlab src/cli/main.cc)
 target_link_libraries(sliderlab PRIVATE sliderlab_warnings sliderlab_cli)

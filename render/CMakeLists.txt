@@ -15,20 +15,10 @@ target_link_libraries(sliderlab_render_check PUBLIC sliderlab_util sliderlab_rep
 
 # the drawing
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER render_sources EXCLUDE REGEX "/(main|render_entry|frame_timeline|render_check)\\.cc$")
+list(FILTER render_sources EXCLUDE REGEX "/(frame_timeline|render_check)\\.cc$")
 add_library(sliderlab_render STATIC ${render_sources})
 target_include_directories(sliderlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 # never add -lGL here: linked together with OSMesa it renders nothing
 target_link_libraries(sliderlab_render
   PUBLIC sliderlab_util sliderlab_report sliderlab_render_check
   PRIVATE sliderlab_warnings PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads)
-
-# `render` and `lanes` as commands (tests call them in process), and the executable
-# sliderlab starts beside itself to run them
-add_library(sliderlab_render_entry STATIC render_entry.cc)
-target_link_libraries(sliderlab_render_entry PUBLIC sliderlab_render sliderlab_cli
-                      PRIVATE sliderlab_warnings)
-add_executable(sliderlab-render main.cc)
-target_link_libraries(sliderlab-render PRIVATE sliderlab_warnings sliderlab_render_entry)
-# beside sliderlab, where it looks for it (as installed)
-set_target_properties(sliderlab-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

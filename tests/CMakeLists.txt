@@ -98,3 +98,8 @@ set_tests_properties(check_thesis_claims PROPERTIES COST 100)
 # and the studies beyond the thesis (a real servo's sensor)
 add_test(NAME check_study_claims COMMAND $<TARGET_FILE:sliderlab> check scenarios/studies -q
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The source folders' include layers (tests/layers/layers_test.py holds the table): no
+# folder includes one above it, and no folder-level include cycle.
+add_test(NAME include_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.py
+                                     ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // `sliderlab render ...` and `run`/`compare --render`, by the sliderlab-render executable
-// beside this one (render/render_entry.h), so that sliderlab itself never links libOSMesa
+// beside this one (cli/render_entry.h), so that sliderlab itself never links libOSMesa
 // and a command that does not render starts without loading LLVM:
 //
 //   sliderlab render ARGS  → sliderlab-render render ARGS (its output is ours; its exit code)

@@ -3,7 +3,7 @@
 // labelled and ordered as in process; a long render shows its progress; a SIGTERM to sliderlab
 // stops the render child (which leaves no partial output) and sliderlab reports it once, exit 143;
 // sliderlab itself links no libOSMesa.
-#include "render/render_entry.h"
+#include "cli/render_entry.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "cli/guarded.h"
+#include "cli/render_entry.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/frame_pipeline.h"
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/render.h"
-#include "render/render_entry.h"
 #include "render_test_support.h"
 
 namespace sliderlab::render {

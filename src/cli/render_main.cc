@@ -10,7 +10,7 @@
 
 #include "cli/exit_codes.h"
 #include "cli/guarded.h"
-#include "render/render_entry.h"
+#include "cli/render_entry.h"
 #include "util/interrupt.h"
 
 int main(int argc, char** argv) {

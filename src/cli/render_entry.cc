@@ -1,4 +1,4 @@
-#include "render/render_entry.h"
+#include "cli/render_entry.h"
 
 #include <cstdio>
 #include <filesystem>
