@@ -99,12 +99,11 @@ std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
   if (vm["force"].as<bool>()) util::lift_work_limits();
   if (command.shows_runs) {
     o.render = vm["render"].as<bool>();
-#ifdef SLIDERLAB_HAVE_RENDER
     o.render_options.width = vm["render-width"].as<int>();
     o.render_options.height = vm["render-height"].as<int>();
     o.render_options.fps = vm["render-fps"].as<double>();
     o.render_options.speed = vm["render-speed"].as<double>();
-#else
+#ifndef SLIDERLAB_HAVE_RENDER
     if (o.render) throw UsageError("command line: --render: built without rendering");
 #endif
     o.plot = !vm["no-plot"].as<bool>();

@@ -19,13 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "render/render.h"  // the options only (GL-free), built with rendering or not
 #include "report/metrics.h"
 #include "report/plot.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
-#ifdef SLIDERLAB_HAVE_RENDER
-#include "render/render.h"
-#endif
 
 namespace sliderlab::cli {
 
@@ -45,12 +43,10 @@ struct RunsOptions {
   std::filesystem::path out;               // with out_given; else the command's default
   bool out_given = false;                  // --out, even an empty one (refused)
   bool quiet = false;
-  bool plot = true;      // gnuplot figures (with gnuplot on PATH)
-  bool render = false;   // frames and an mp4 in OUT/render
-  long trace_every = 1;  // trace.csv keeps every N-th row (and the last)
-#ifdef SLIDERLAB_HAVE_RENDER
-  render::RenderOptions render_options;  // out_dir set by prepare_output
-#endif
+  bool plot = true;                      // gnuplot figures (with gnuplot on PATH)
+  bool render = false;                   // frames and an mp4 in OUT/render
+  long trace_every = 1;                  // trace.csv keeps every N-th row (and the last)
+  render::RenderOptions render_options;  // with render; out_dir set by prepare_output
 };
 
 // --help, --out, --quiet and, for a command that shows its runs, --render*, --no-plot and
