@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "cli/cli_support.h"
@@ -222,14 +221,24 @@ TEST_F(Cli, KeysListsEveryKeyWithDefaultAndUnit) {
   EXPECT_NE(r.out.find("observer.compensation"), std::string::npos);
 }
 
-// docs/reference/keys.md is `sliderlab keys --markdown`, with a row for every key listed
-TEST_F(Cli, TheKeyReferenceIsTheGeneratedOne) {
-  const Result markdown = sliderlab("keys --markdown");
-  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
-  std::ifstream in(SLIDERLAB_SOURCE_DIR + "/docs/reference/keys.md", std::ios::binary);
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(page, markdown.out) << "regenerate with: build/sliderlab keys --markdown "
-                                   ">docs/reference/keys.md";
+class GeneratedReference : public Cli {
+ protected:
+  // docs/reference/NAME.md is `sliderlab NAME --markdown`, which takes no other word;
+  // returns the page
+  std::string expect_generated(const std::string& name) {
+    const Result markdown = sliderlab(name + " --markdown");
+    EXPECT_EQ(markdown.exit_code, 0) << markdown.err;
+    const std::string page = "docs/reference/" + name + ".md";
+    EXPECT_EQ(testing::slurp(SLIDERLAB_SOURCE_DIR + "/" + page), markdown.out)
+        << "regenerate with: build/sliderlab " << name << " --markdown >" << page;
+    EXPECT_EQ(sliderlab(name + " --markdown extra").exit_code, 2);
+    return markdown.out;
+  }
+};
+
+// and the key reference has a row for every key the plain listing gives
+TEST_F(GeneratedReference, KeysAreTheKeyTable) {
+  const std::string markdown = expect_generated("keys");
   const Result plain = sliderlab("keys");
   ASSERT_EQ(plain.exit_code, 0);
   std::istringstream lines(plain.out);
@@ -239,24 +248,16 @@ TEST_F(Cli, TheKeyReferenceIsTheGeneratedOne) {
   while (std::getline(lines, line) && !line.empty()) {
     ++listed;
     const std::string key = line.substr(0, line.find(' '));
-    EXPECT_NE(markdown.out.find("| `" + key + "` |"), std::string::npos) << key;
+    EXPECT_NE(markdown.find("| `" + key + "` |"), std::string::npos) << key;
   }
   EXPECT_GT(listed, 100);
-  EXPECT_EQ(sliderlab("keys --markdown extra").exit_code, 2);
 }
 
-// docs/reference/metrics.md is `sliderlab metrics --markdown`
-TEST_F(Cli, TheMetricReferenceIsTheGeneratedOne) {
-  const Result markdown = sliderlab("metrics --markdown");
-  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
-  std::ifstream in(SLIDERLAB_SOURCE_DIR + "/docs/reference/metrics.md", std::ios::binary);
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(page, markdown.out) << "regenerate with: build/sliderlab metrics --markdown "
-                                   ">docs/reference/metrics.md";
+TEST_F(GeneratedReference, MetricsAreTheMetricTable) {
+  expect_generated("metrics");
   const Result plain = sliderlab("metrics");
   ASSERT_EQ(plain.exit_code, 0);
   EXPECT_NE(plain.out.find("iae "), std::string::npos);
-  EXPECT_EQ(sliderlab("metrics extra").exit_code, 2);
 }
 
 }  // namespace
