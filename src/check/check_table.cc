@@ -8,6 +8,7 @@
 #include "check/claim.h"
 #include "report/metric_table.h"
 #include "report/metrics.h"
+#include "util/markdown_cell.h"
 
 namespace sliderlab::check {
 
@@ -19,12 +20,7 @@ std::string significant(double x) {
   return buffer;
 }
 
-// a Markdown cell: '|' would end it
-std::string cell(const std::string& text) {
-  std::string out;
-  for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
+using util::markdown_cell;
 
 std::string padded(const std::string& text, size_t width) {
   return text + std::string(width > text.size() ? width - text.size() : 0, ' ');
@@ -136,8 +132,8 @@ std::string claims_markdown(const std::vector<ScenarioCheck>& checks) {
       const std::string verdict = verdict_word(c.observed_holds) +
                                   (c.margin ? ", margin " + margin_text(c.margin) : "") +
                                   (c.as_expected() ? "" : " (UNEXPECTED)");
-      out += "| " + cell(c.reference) + " | `sliderlab check " + cell(s.path) + "` | " +
-             cell(seen) + " | " + cell(verdict) + " |\n";
+      out += "| " + markdown_cell(c.reference) + " | `sliderlab check " + markdown_cell(s.path) +
+             "` | " + markdown_cell(seen) + " | " + markdown_cell(verdict) + " |\n";
     }
   return out;
 }

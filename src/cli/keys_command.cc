@@ -8,6 +8,7 @@
 #include "cli/exit_codes.h"
 #include "scenario/scenario.h"
 #include "scenario/sections.h"
+#include "util/markdown_cell.h"
 
 namespace sliderlab::cli {
 namespace {
@@ -47,12 +48,9 @@ void print_table() {
   }
 }
 
-// a table cell: '|' would end it
+// a table cell, `empty` for no text
 std::string cell(const std::string& text, const char* empty = "") {
-  if (text.empty()) return empty;
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
+  return text.empty() ? empty : util::markdown_cell(text);
 }
 
 // docs/reference/keys.md: one table per section, in the key table's order

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "util/decimal.h"
+#include "util/markdown_cell.h"
 
 namespace sliderlab::report {
 namespace {
@@ -248,8 +249,8 @@ std::string metric_reference_markdown() {
       "| metric | unit | kind | shown in | meaning |\n|---|---|---|---|---|\n";
   for (const MetricSpec& spec : metric_table())
     out += "| `" + std::string(spec.name) + "` | " + (*spec.unit ? spec.unit : "-") + " | " +
-           kind_name(spec.kind) + " | " + outputs_text(spec.outputs) + " | " + spec.meaning +
-           " |\n";
+           kind_name(spec.kind) + " | " + outputs_text(spec.outputs) + " | " +
+           util::markdown_cell(spec.meaning) + " |\n";
   return out;
 }
 

@@ -172,6 +172,22 @@ TEST(MetricTable, TheReferenceListsEveryMetric) {
     EXPECT_NE(markdown.find("| `" + std::string(spec.name) + "` |"), std::string::npos)
         << spec.name;
   }
+  // every row of the Markdown table has the header's five cells: no '|' left unescaped
+  const auto cells = [](const std::string& line) {
+    int bars = 0;
+    for (size_t i = 0; i < line.size(); ++i)
+      if (line[i] == '|' && (i == 0 || line[i - 1] != '\\')) ++bars;
+    return bars - 1;
+  };
+  size_t start = 0;
+  int rows = 0;
+  for (size_t end; (end = markdown.find('\n', start)) != std::string::npos; start = end + 1) {
+    const std::string line = markdown.substr(start, end - start);
+    if (line.rfind("| ", 0) != 0 && line.rfind("|-", 0) != 0) continue;
+    EXPECT_EQ(cells(line), 5) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(metric_table().size()) + 2);
 }
 
 }  // namespace
