@@ -100,6 +100,14 @@ target_compile_definitions(sliderlab_sweep PRIVATE SLIDERLAB_VERSION="${PROJECT_
 sliderlab_library(sliderlab_check src/check sliderlab_scenario sliderlab_sweep sliderlab_report
                   PkgConfig::MUPARSER nlohmann_json::nlohmann_json)
 
+# the checks of a render, without GL, built with rendering or not: the application layer
+# refuses bad render options with these and never links libOSMesa (whose LLVM costs every
+# process ~70 ms and ~50 MB at start)
+add_library(sliderlab_render_check STATIC render/frame_timeline.cc render/render_check.cc)
+target_include_directories(sliderlab_render_check PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sliderlab_render_check PUBLIC sliderlab_util sliderlab_report
+                      PRIVATE sliderlab_warnings)
+
 if(SLIDERLAB_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
@@ -110,17 +118,21 @@ if(SLIDERLAB_FUZZ)
   return()
 endif()
 
+# app: one typed function per capability (run, compare, sweep, merge, check, report, design,
+# analyze, friction curve, render request), no argv and no printing: what every front end
+# calls
+sliderlab_library(sliderlab_app src/app sliderlab_scenario sliderlab_sweep sliderlab_check
+                  sliderlab_report sliderlab_render_check nlohmann_json::nlohmann_json)
+
 # the commands as a library (tests call them in process), main.cc alone as the executable
 file(GLOB cli_sources CONFIGURE_DEPENDS src/cli/*.cc)
 # main.cc is the executable; render_entry.cc and render_main.cc are sliderlab-render's
 list(FILTER cli_sources EXCLUDE REGEX "/(main|render_entry|render_main)\\.cc$")
 add_library(sliderlab_cli STATIC ${cli_sources})
 target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings
-                      PUBLIC sliderlab_scenario sliderlab_report sliderlab_sweep sliderlab_check)
+target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings PUBLIC sliderlab_app)
 if(TARGET sliderlab_render)
-  # only the checks: the drawing runs in sliderlab-render, started beside sliderlab
-  target_link_libraries(sliderlab_cli PUBLIC sliderlab_render_check)
+  # the drawing runs in sliderlab-render, started beside sliderlab
   target_compile_definitions(sliderlab_cli PUBLIC SLIDERLAB_HAVE_RENDER=1)
 endif()
 if(TARGET sliderlab_render)

@@ -30,7 +30,7 @@ void InMemoryThenMeasured(benchmark::State& state) {
   const auto& s = scenario41();
   for (auto _ : state) {
     const auto run = sliderlab::sim::Simulation(sliderlab::scenario::build_simulation(s)).run();
-    benchmark::DoNotOptimize(sliderlab::sim::measure(run, TrackedSignal::position, s.delay).iae);
+    benchmark::DoNotOptimize(sliderlab::sim::metrics_of(run, TrackedSignal::position, s.delay).iae);
   }
   state.SetItemsProcessed(state.iterations() * kTicks);
 }

@@ -4,10 +4,10 @@
 // the pool's points per second over a slice of the grid with 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
+#include "scenario/measure.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 #include "sweep/grid.h"
-#include "sweep/point_measure.h"
 #include "sweep/point_runner.h"
 #include "sweep/sweep_table.h"
 
@@ -29,7 +29,7 @@ sweep::PointOutcome sweep_point(size_t point) {
   const std::vector<std::string> values = fig_4_12().point(point);
   for (size_t a = 0; a < values.size(); ++a)
     load.overrides.emplace_back(fig_4_12().keys()[a], values[a]);
-  const report::Metrics metrics = sweep::measure_point(scenario::load(kScenario, load));
+  const report::Metrics metrics = scenario::measure(scenario::load(kScenario, load)).metrics;
   return {sweep::row_line(point, values, metrics), metrics.diverged};
 }
 

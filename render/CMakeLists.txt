@@ -5,14 +5,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 
-# the checks of a render, without GL: sliderlab refuses bad --render options with these
-# and never links libOSMesa (whose LLVM costs every process ~70 ms and ~50 MB at start)
-set(check_sources frame_timeline.cc render_check.cc)
-add_library(sliderlab_render_check STATIC ${check_sources})
-target_include_directories(sliderlab_render_check PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sliderlab_render_check PUBLIC sliderlab_util sliderlab_report
-                      PRIVATE sliderlab_warnings)
-
 # the drawing
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER render_sources EXCLUDE REGEX "/(frame_timeline|render_check)\\.cc$")

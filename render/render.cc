@@ -18,6 +18,7 @@
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/render_check.h"
+#include "report/folder_layout.h"
 #include "util/atomic_file.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -26,6 +27,7 @@ namespace sliderlab::render {
 namespace {
 
 namespace fs = std::filesystem;
+namespace layout = report::layout;
 
 constexpr const char* kCaseOrder[] = {"no_friction", "uncompensated", "compensated"};
 
@@ -125,13 +127,13 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 // The kept points of a sweep folder, labelled with their grid values from sweep.csv: its
-// columns before the first metric ("iae") are the grid keys, row i is point_i.
+// columns before the first metric are the grid keys, row i is point i's.
 std::vector<Lane> load_sweep(const fs::path& dir) {
   std::vector<std::string> points;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_directory() && name.rfind("point_", 0) == 0 &&
-        fs::exists(entry.path() / "trace.csv"))
+    if (entry.is_directory() && layout::point_index(name) != layout::kNotAPoint &&
+        fs::exists(entry.path() / layout::kTrace))
       points.push_back(name);
   }
   if (points.empty())
@@ -139,21 +141,20 @@ std::vector<Lane> load_sweep(const fs::path& dir) {
                              ": a sweep folder with no kept traces (no point_NNN/trace.csv); run "
                              "the sweep with --traces to render its points");
   std::sort(points.begin(), points.end());
-  std::ifstream csv(dir / "sweep.csv");
+  std::ifstream csv(dir / layout::kSweepTable);
   std::string line;
   std::getline(csv, line);
   const std::vector<std::string> header = split_csv_line(line);
-  const size_t keys =
-      static_cast<size_t>(std::find(header.begin(), header.end(), "iae") - header.begin());
+  const size_t keys = layout::sweep_label_columns(header);
   std::vector<std::vector<std::string>> rows;
   while (std::getline(csv, line)) rows.push_back(split_csv_line(line));
   std::vector<Lane> lanes;
   for (const std::string& name : points) {
     std::string label = name;
-    const size_t index = std::strtoul(name.c_str() + 6, nullptr, 10);
+    const size_t index = layout::point_index(name);
     if (keys < header.size() && index < rows.size() && rows[index].size() > keys)
       for (size_t k = 0; k < keys; ++k) label += " " + header[k] + "=" + rows[index][k];
-    lanes.push_back({label, read_run_trace(dir / name / "trace.csv")});
+    lanes.push_back({label, read_run_trace(dir / name / layout::kTrace)});
   }
   return lanes;
 }

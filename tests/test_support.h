@@ -31,11 +31,11 @@ inline sim::RunResult run_file(const std::string& relative_path,
 }
 
 inline report::Metrics position_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return sim::measure(r, report::TrackedSignal::position, delay);
+  return sim::metrics_of(r, report::TrackedSignal::position, delay);
 }
 
 inline report::Metrics velocity_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return sim::measure(r, report::TrackedSignal::velocity, delay);
+  return sim::metrics_of(r, report::TrackedSignal::velocity, delay);
 }
 
 }  // namespace sliderlab::testing

@@ -7,8 +7,8 @@
 
 #include "check/claim.h"
 #include "check/sweep_summary.h"
+#include "scenario/measure.h"
 #include "sweep/grid.h"
-#include "sweep/point_measure.h"
 #include "sweep/point_runner.h"
 #include "sweep/sweep_error.h"
 #include "util/interrupt.h"
@@ -147,7 +147,7 @@ SweepResult run_sweep(const PreparedSweep& s, const CheckOptions& options) {
   sweep::run_rows(
       0, s.points.size(), {.jobs = sweep_jobs()},
       [&](size_t row) {
-        result.metrics[row] = sweep::measure_point(s.points[row]);
+        result.metrics[row] = scenario::measure(s.points[row]).metrics;
         return sweep::PointOutcome{};
       },
       [&](size_t, sweep::PointOutcome&&) {
@@ -264,7 +264,7 @@ ScenarioCheck run_check(const PreparedCheck& prepared, const CheckOptions& optio
   for (const PreparedCase& c : prepared.cases) {
     util::throw_if_interrupted();
     const report::Metrics metrics =
-        options.run_case ? options.run_case(c) : sweep::measure_point(c.scenario);
+        options.run_case ? options.run_case(c) : scenario::measure(c.scenario).metrics;
     result.case_names.push_back(c.label);
     result.cases.push_back({c.label, c.c.meaning, c.c.figure, metrics});
     for (const auto& [metric, value] : metric_values(metrics))

@@ -1,45 +1,20 @@
 #include "cli/analyze_command.h"
 
 #include <boost/program_options.hpp>
-#include <cmath>
-#include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <numbers>
-#include <optional>
-#include <sstream>
-#include <stdexcept>
 
-#include "cli/analyze_bode.h"
+#include "app/analyze.h"
+#include "app/output_folder.h"
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
-#include "cli/output_folder.h"
-#include "cli/two_mass_note.h"
-#include "control/frequency_response.h"
-#include "control/stability_verdict.h"
-#include "report/plot.h"
-#include "scenario/loop_models.h"
-#include "scenario/scenario.h"
-#include "util/atomic_file.h"
+#include "scenario/load.h"
 #include "util/work_limits.h"
 
 namespace sliderlab::cli {
-
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
-using control::LoopAnalysis;
-using control::LoopModel;
 
 namespace {
-
-struct Options {
-  std::string scenario;
-  std::optional<std::string> out;  // --out, else the default folder
-  bool plot = true;
-  bool json = false;
-  bool help = false;
-  std::vector<std::string> scenario_args;  // --section.key=value
-};
 
 po::options_description command_options() {
   po::options_description d("analyze options");
@@ -51,330 +26,45 @@ po::options_description command_options() {
   return d;
 }
 
-Options parse(const std::vector<std::string>& args) {
-  const CommandLine line = parse_command_line(args, command_options());
-  const po::variables_map& vm = line.options;
-  Options o;
-  if (vm.count("help")) {
-    o.help = true;
-    return o;
-  }
-  o.scenario_args = line.scenario_keys;
-  if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
-  o.scenario = *line.file;
-  if (vm.count("out")) o.out = vm["out"].as<std::string>();
-  o.plot = !vm["no-plot"].as<bool>();
-  o.json = vm["json"].as<bool>();
-  if (vm["force"].as<bool>()) util::lift_work_limits();
-  return o;
-}
-
-// A loop to report, with what its gain means for the critical-gain search.
-struct LoopReport {
-  LoopAnalysis analysis;
-  // classical baselines: the loop whose gain margin is the factor on this loop's gains
-  std::optional<LoopModel> gain_loop;
-  std::vector<std::string> gain_names;  // e.g. {"Pv"} or {"Pv", "Iv"}, one per gain
-  std::vector<double> gains;
-  std::optional<control::CriticalGain> critical;    // of gain_loop
-  std::optional<LoopAtCompliance> compliance = {};  // a two-mass rig's coupling (rigid model)
-};
-
-std::string number(double x, int precision = 6) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::ostringstream out;
-  out.precision(precision);
-  out << x;
-  return out.str();
-}
-
-std::string root_text(std::complex<double> r) {
-  std::string text = number(r.real(), 6);
-  if (r.imag() != 0.0) text += " ± " + number(std::abs(r.imag()), 6) + "j";
-  return text;
-}
-
-// plant: "" for the model the designs assume, else what the loop is closed around
-void print_text(std::ostream& out, const LoopReport& r, const std::string& plant = "") {
-  const LoopAnalysis& a = r.analysis;
-  const control::Margins& m = a.margins;
-  const control::Verdict& v = a.verdict;
-  constexpr double kDeg = 180.0 / std::numbers::pi;
-  out << a.model.name << " loop" << (plant.empty() ? "" : " on the " + plant) << ": "
-      << a.model.description << "\n";
-  out << "  gain margin      ";
-  if (std::isfinite(m.gain_margin))
-    out << number(m.gain_margin) << " (" << number(20 * std::log10(m.gain_margin), 4)
-        << " dB) at w = " << number(m.phase_crossover_omega) << " rad/s\n";
-  else
-    out << "inf (no phase crossover with |L| < 1)\n";
-  if (m.lower_gain_margin > 0)
-    out << "  lower gain margin " << number(m.lower_gain_margin)
-        << " at w = " << number(m.lower_phase_crossover_omega)
-        << " rad/s (the loop needs at least this gain)\n";
-  out << "  phase margin     ";
-  if (std::isfinite(m.phase_margin))
-    out << number(m.phase_margin * kDeg, 5) << " deg (" << number(m.phase_margin)
-        << " rad) at w = " << number(m.gain_crossover_omega) << " rad/s\n";
-  else
-    out << "inf (no gain crossover)\n";
-  out << "  delay margin     " << number(m.delay_margin)
-      << " s of extra loop delay (phase margin / crossover frequency)\n";
-  out << "  closed loop      " << v.unstable_roots << " root(s) in the right half plane";
-  if (!v.axis_roots.empty()) {
-    out << ", on the imaginary axis at w =";
-    for (double w : v.axis_roots) out << " " << number(w);
-  }
-  out << "\n  rightmost roots ";
-  for (size_t i = 0; i < v.rightmost.roots.size(); ++i) {
-    out << " " << root_text(v.rightmost.roots[i]);
-    if (v.rightmost.multiplicity[i] > 1) out << " (x" << v.rightmost.multiplicity[i] << ")";
-    out << ";";
-  }
-  out << (v.rightmost.verified ? " (confirmed by the root count)" : " (unconfirmed)") << "\n";
-  out << "  Nyquist check    P = " << v.open_loop_unstable << " open-loop RHP pole(s), "
-      << v.origin_poles << " at s = 0";
-  if (!v.open_loop_axis_poles.empty()) {
-    out << ", on the imaginary axis at w =";
-    for (const double w : v.open_loop_axis_poles) out << " " << number(w);
-  }
-  out << ", N = " << v.encirclements
-      << " clockwise encirclement(s) of -1: Z = " << v.nyquist_unstable
-      << (v.nyquist_agrees ? " (agrees)" : " (DISAGREES with the root count)") << "\n";
-  if (r.gain_loop) {
-    out << "  critical gain    ";
-    if (!r.critical) {
-      out << "none: the loop stays stable for every larger gain\n";
-    } else {
-      const double k = r.critical->factor;
-      for (size_t i = 0; i < r.gains.size(); ++i)
-        out << (i ? ", " : "") << r.gain_names[i] << " = " << number(r.gains[i] * k, 7);
-      out << " (x" << number(k, 7) << ", other loop fixed"
-          << (r.gain_loop->name == "actuator" ? ", from L_u = C_v P (1 + C_p/s)" : "")
-          << "): x0.99 " << (r.critical->below_stable ? "stable" : "unstable") << ", x1.01 "
-          << (r.critical->above_stable ? "stable" : "unstable") << "\n";
-    }
-  }
-  if (r.compliance) out << loop_compliance_text(*r.compliance);
-  out << "  verdict          " << (v.stable ? "stable" : "unstable") << "\n";
-}
-
-nlohmann::json finite_or_null(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
-
-nlohmann::json to_json(const LoopReport& r) {
-  const LoopAnalysis& a = r.analysis;
-  const control::Margins& m = a.margins;
-  const control::Verdict& v = a.verdict;
-  nlohmann::json roots = nlohmann::json::array();
-  for (const auto& root : v.rightmost.roots) roots.push_back({root.real(), root.imag()});
-  nlohmann::json j = {{"loop", a.model.name},
-                      {"gain_margin", finite_or_null(m.gain_margin)},
-                      {"phase_crossover_omega", finite_or_null(m.phase_crossover_omega)},
-                      {"lower_gain_margin", m.lower_gain_margin},
-                      {"phase_margin", finite_or_null(m.phase_margin)},
-                      {"gain_crossover_omega", finite_or_null(m.gain_crossover_omega)},
-                      {"delay_margin", finite_or_null(m.delay_margin)},
-                      {"unstable_roots", v.unstable_roots},
-                      {"axis_roots", v.axis_roots},
-                      {"rightmost_roots", roots},
-                      {"rightmost_verified", v.rightmost.verified},
-                      {"open_loop_unstable", v.open_loop_unstable},
-                      {"origin_poles", v.origin_poles},
-                      {"encirclements", v.encirclements},
-                      {"nyquist_agrees", v.nyquist_agrees},
-                      {"open_loop_axis_poles", v.open_loop_axis_poles},
-                      {"stable", v.stable},
-                      {"characteristic", a.model.characteristic().to_string(12)}};
-  if (r.compliance) j["compliance"] = loop_compliance_json(*r.compliance);
-  if (r.critical) {
-    nlohmann::json gains = nlohmann::json::object();
-    for (size_t i = 0; i < r.gains.size() && i < r.gain_names.size(); ++i)
-      gains[r.gain_names[i]] = r.gains[i] * r.critical->factor;
-    j["critical"] = {{"factor", r.critical->factor},
-                     {"gains", gains},
-                     {"stable_at_0.99", r.critical->below_stable},
-                     {"stable_at_1.01", r.critical->above_stable}};
-  }
-  return j;
-}
-
-// "two-mass plant (encoder on the load)"
-std::string two_mass_plant_name(const scenario::Scenario& s) {
-  return "two-mass plant (encoder on the " + std::string(util::enum_name(s.two_mass.encoder)) + ")";
-}
-
-std::vector<LoopReport> analyze_loops(const scenario::Scenario& s,
-                                      const scenario::ScenarioLoops& loops) {
-  std::vector<LoopReport> reports;
-  if (s.controller_type == scenario::ControllerType::smith) {
-    reports.push_back({control::analyze(loops.velocity), {}, {}, {}, {}});
-    if (loops.position) reports.push_back({control::analyze(*loops.position), {}, {}, {}, {}});
-    return reports;
-  }
-  const bool integral = s.controller_type == scenario::ControllerType::pi_pi;
-  const auto gains = [&](const scenario::LoopSpec& loop) {
-    return integral ? std::vector<double>{loop.P, loop.I} : std::vector<double>{loop.P};
-  };
-  const auto names = [&](const std::string& p, const std::string& i) {
-    return integral ? std::vector<std::string>{p, i} : std::vector<std::string>{p};
-  };
-  // the velocity loop's critical gain is taken with the position loop closed around it
-  reports.push_back({control::analyze(loops.velocity),
-                     loops.actuator ? *loops.actuator : loops.velocity,
-                     names("Pv", "Iv"),
-                     gains(s.velocity_loop),
-                     {}});
-  if (loops.position)
-    reports.push_back({control::analyze(*loops.position),
-                       *loops.position,
-                       names("Pp", "Ip"),
-                       gains(s.position_loop),
-                       {}});
-  for (LoopReport& r : reports) r.critical = control::critical_gain(*r.gain_loop);
-  return reports;
-}
-
-std::string nyquist_csv(const LoopAnalysis& a) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "omega,re,im\n";
-  for (const auto& p : a.nyquist)
-    out << p.omega << "," << p.value.real() << "," << p.value.imag() << "\n";
-  return out.str();
-}
-
-void plot_nyquist(const std::vector<std::pair<std::string, fs::path>>& curves,
-                  const std::string& title, const fs::path& png) {
-  const auto quoted = report::gnuplot_quote;
-  std::ostringstream g;
-  g << "set datafile separator ','\nset grid\nset size ratio -1\n"
-    << "set xrange [-3:1.5]\nset yrange [-2.5:2.5]\n"
-    << "set xlabel 'Re L(jw)'\nset ylabel 'Im L(jw)'\n"
-    << "set title " << quoted(title) << "\nplot ";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
-  for (size_t i = 0; i < curves.size(); ++i) {
-    const std::string file = quoted(curves[i].second.string());
-    const std::string colour = colours[i % 4];
-    g << file << " using 2:3 every ::1 with lines lw 2 lc rgb '" << colour << "' title "
-      << quoted(curves[i].first + " (w > 0)") << ", " << file
-      << " using 2:(-$3) every ::1 with lines lw 1 dt 2 lc rgb '" << colour << "' notitle, ";
-  }
-  g << "'-' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title '-1'\n-1,0\ne\n";
-  report::gnuplot_png(png, 900, 800, g.str());
+void print_usage() {
+  std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
+               "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
+               "from the linear model with its exact delays (no friction, no observer).\n"
+               "On a two-mass rig the loops are the designs' rigid body, then the same\n"
+               "controllers around the motor and load coupled by the spring-damper.\n"
+               "Writes OUT/nyquist_<loop>.csv (omega,re,im), OUT/bode_<loop>.csv (omega,\n"
+               "L_dB,phase_deg,S_dB,T_dB: |L|, arg L, |S| = |1/(1+L)|, |T| = |L/(1+L)|),\n"
+               "OUT/margins.csv, OUT/analysis.json, OUT/nyquist.png and OUT/bode.png (the\n"
+               "margins marked).\n\n"
+            << command_options() << "\nexit codes: " << kExitOk << " ok, " << kExitFailure
+            << " analysis failed, " << kExitBadInput << " bad input\n";
 }
 
 }  // namespace
 
 int analyze_main(const std::vector<std::string>& args) {
-  const Options options = parse(args);
-  if (options.help) {
-    std::cout << "usage: sliderlab analyze SCENARIO.ini [options] [--section.key=value ...]\n\n"
-                 "Margins, Nyquist curves and a stability verdict for each loop of the scenario,\n"
-                 "from the linear model with its exact delays (no friction, no observer).\n"
-                 "On a two-mass rig the loops are the designs' rigid body, then the same\n"
-                 "controllers around the motor and load coupled by the spring-damper.\n"
-                 "Writes OUT/nyquist_<loop>.csv (omega,re,im), OUT/bode_<loop>.csv (omega,\n"
-                 "L_dB,phase_deg,S_dB,T_dB: |L|, arg L, |S| = |1/(1+L)|, |T| = |L/(1+L)|),\n"
-                 "OUT/margins.csv, OUT/analysis.json, OUT/nyquist.png and OUT/bode.png (the\n"
-                 "margins marked).\n\n"
-              << command_options() << "\nexit codes: " << kExitOk << " ok, " << kExitFailure
-              << " analysis failed, " << kExitBadInput << " bad input\n";
+  const CommandLine line = parse_command_line(args, command_options());
+  const po::variables_map& vm = line.options;
+  if (vm.count("help")) {
+    print_usage();
     return kExitOk;
   }
-
+  if (!line.file) throw UsageError("missing SCENARIO.ini (see --help)");
+  if (vm["force"].as<bool>()) util::lift_work_limits();
   scenario::LoadOptions load;
-  load.command_line = options.scenario_args;
-  const scenario::Scenario s = scenario::load(options.scenario, load);
-  OutputFolder folder(options.out ? fs::path(*options.out)
-                                  : default_output_folder(s.name, "-analysis"));
-  const fs::path& dir = folder.path();
-  std::vector<LoopReport> reports;
-  std::vector<LoopReport> two_mass_reports;  // the same loops around the compliant plant
-  std::vector<BodeLoop> bode;                // computed before anything is written
-  try {
-    reports = analyze_loops(s, scenario::loop_models(s));
-    if (const std::optional<scenario::ScenarioLoops> loops = scenario::two_mass_loop_models(s))
-      two_mass_reports = analyze_loops(s, *loops);
-    if (const std::optional<TwoMassNote> note = two_mass_note(s))
-      for (LoopReport& r : reports)
-        r.compliance = loop_at_compliance(*note, r.analysis.model.loop(),
-                                          r.analysis.margins.gain_crossover_omega);
-    for (const LoopReport& r : reports) bode.push_back(bode_loop(r.analysis));
-  } catch (const scenario::ScenarioError&) {
-    throw;
-  } catch (const control::FrequencyPointLimit& e) {
-    throw UsageError(options.scenario + ": " + e.what());
-  } catch (const std::exception& e) {
-    throw std::runtime_error(options.scenario + ": analysis failed: " + e.what());
-  }
-
-  std::ostringstream text;
-  nlohmann::json all = nlohmann::json::array();
-  for (size_t i = 0; i < reports.size(); ++i) {
-    all.push_back(to_json(reports[i]));
-    if (i < two_mass_reports.size()) all.back()["two_mass_plant"] = to_json(two_mass_reports[i]);
-  }
-  if (options.json) {
-    for (const auto& j : all) text << j.dump() << "\n";
-  } else {
-    text << "scenario " << s.name << ": " << util::enum_name(s.controller_type) << ", "
-         << util::enum_name(s.control_mode) << " control, M = " << s.rigid_mass()
-         << " kg, Td = " << s.delay << " s (model M = " << s.controller_mass()
-         << " kg, Td = " << s.model_delay.value_or(s.delay)
-         << " s); linear model, no friction, no observer\n";
-    if (const std::optional<TwoMassNote> note = two_mass_note(s)) text << two_mass_text(*note);
-    for (const LoopReport& r : reports) print_text(text, r);
-    const std::string compliant = two_mass_reports.empty() ? "" : two_mass_plant_name(s);
-    if (!two_mass_reports.empty())
-      text << "the same controllers around the " << compliant
-           << ", the coupling's H(s) of src/control/loop_model.h in the plant:\n";
-    for (const LoopReport& r : two_mass_reports) print_text(text, r, compliant);
-    // the outermost loop's characteristic is the whole cascade's
-    text << "cascade: " << (reports.back().analysis.verdict.stable ? "stable" : "unstable")
-         << " (linear model: no friction, no observer; closed-loop modes of the "
-         << reports.back().analysis.model.name << " loop)\n";
-    if (!two_mass_reports.empty())
-      text << "cascade on the " << compliant << ": "
-           << (two_mass_reports.back().analysis.verdict.stable ? "stable" : "unstable") << "\n";
-  }
-
-  try {
-    folder.open();
-    std::vector<std::pair<std::string, fs::path>> curves;
-    for (const LoopReport& r : reports) {
-      const fs::path csv = dir / ("nyquist_" + r.analysis.model.name + ".csv");
-      util::write_file_atomically(csv, nyquist_csv(r.analysis));
-      curves.emplace_back(r.analysis.model.name, csv);
-      // the actuator loop of a cascade sets the velocity gain's critical value: keep its curve
-      if (r.gain_loop && r.gain_loop->name == "actuator") {
-        LoopAnalysis actuator;
-        actuator.model = *r.gain_loop;
-        const control::QuasiRational L = r.gain_loop->loop();
-        actuator.nyquist = control::nyquist_curve(L, 1e-3, control::frequency_range(L).omega_max);
-        util::write_file_atomically(dir / "nyquist_actuator.csv", nyquist_csv(actuator));
-        curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
-      }
-    }
-    std::vector<fs::path> bode_files;
-    for (const BodeLoop& loop : bode) {
-      bode_files.push_back(dir / ("bode_" + loop.name + ".csv"));
-      util::write_file_atomically(bode_files.back(), bode_csv(loop));
-    }
-    util::write_file_atomically(dir / "margins.csv", margins_csv(bode));
-    util::write_file_atomically(dir / "analysis.json", all.dump(2) + "\n");
-    if (options.plot && report::plotting_available()) {
-      plot_nyquist(curves, "Nyquist: " + s.name, dir / "nyquist.png");
-      plot_bode(bode, bode_files, "Bode: " + s.name + " (linear model: no friction, no observer)",
-                dir / "bode.png");
-    }
-  } catch (const std::exception& e) {
-    throw std::runtime_error(dir.string() + ": " + e.what());
-  }
+  load.command_line = line.scenario_keys;
+  const scenario::Scenario s = scenario::load(*line.file, load);
+  app::OutputFolder folder(vm.count("out") ? fs::path(vm["out"].as<std::string>())
+                                           : app::default_output_folder(s.name, "-analysis"));
+  // computed before anything is written
+  const app::Analysis analysis = app::analyze(s);
+  const bool json = vm["json"].as<bool>();
+  const std::string text = json ? app::analysis_json_lines(analysis) : app::analysis_text(analysis);
+  folder.open();
+  app::write_analysis(analysis, folder.path(), !vm["no-plot"].as<bool>());
   folder.commit();
-  std::cout << text.str();
-  if (!options.json) std::cout << "wrote " << dir.string() << "/\n";
+  std::cout << text;
+  if (!json) std::cout << "wrote " << folder.path().string() << "/\n";
   return kExitOk;
 }
 

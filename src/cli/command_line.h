@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "app/input_error.h"
+
 namespace sliderlab::cli {
 
-// A command line that cannot be used as given: exit 2 with this one-line message.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A command line that cannot be used as given: exit 2 with this one-line message. The
+// application layer's input error, so what it blames reaches the user the same way.
+using UsageError = app::InputError;
 
 // What the words besides the command's options are.
 enum class Positionals {

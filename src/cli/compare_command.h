@@ -1,5 +1,5 @@
 // `sliderlab compare SCENARIO.ini [--cases A,B,...] [options] [--section.key=value ...]`:
-// the scenario once per compare case (scenario/cases.h), side by side.
+// the scenario once per compare case (scenario/cases.h), side by side (app/runs.h).
 //
 // Writes OUT/<case>/ as `run` does for each case, OUT/comparison.csv, OUT/comparison.md
 // and OUT/comparison.png, and with --render one lane per case in OUT/render. OUT defaults
@@ -10,20 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "report/metrics.h"
-
 namespace sliderlab::cli {
-
-struct ComparedCase {
-  std::string name;
-  report::Metrics metrics;  // as compare measured it, on every tick
-};
 
 // args are the words after "compare"; returns 0, or 3 when a case diverged. Throws on bad
 // input and on failure, for the guarded entry to report.
 int compare_main(const std::vector<std::string>& args);
-// The same, handing back each case's metrics in run order (the report's claims read them
-// instead of running the cases again).
-int compare_cases(const std::vector<std::string>& args, std::vector<ComparedCase>& measured);
 
 }  // namespace sliderlab::cli

@@ -3,16 +3,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/sweep.h"
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
-#include "sweep/merge.h"
-#include "sweep/rank.h"
-#include "sweep/sweep_error.h"
-#include "sweep/sweep_outputs.h"
+#include "report/folder_layout.h"
 
 namespace sliderlab::cli {
 namespace po = boost::program_options;
-namespace fs = std::filesystem;
 
 int merge_main(const std::vector<std::string>& args) {
   po::options_description options("merge options");
@@ -34,22 +31,17 @@ int merge_main(const std::vector<std::string>& args) {
   }
   if (line.files.empty()) throw UsageError("no shard folders given (see --help)");
   if (!vm.count("out")) throw UsageError("command line: --out: the merged folder is required");
-  const std::string rank = vm.count("rank") ? vm["rank"].as<std::string>() : "";
-  const fs::path out = vm["out"].as<std::string>();
-  try {
-    if (!rank.empty()) sweep::check_rank_metric(rank);
-    const std::vector<fs::path> shards(line.files.begin(), line.files.end());
-    const sweep::Manifest merged = sweep::merge_shards(shards, out);
-    const sweep::SweepSummary summary =
-        sweep::write_sweep_outputs(out, merged, !vm["no-plot"].as<bool>(), rank);
-    if (!vm["quiet"].as<bool>())
-      std::cout << "merged " << shards.size() << " shards: " << summary.points << " points, "
-                << summary.diverged << " diverged -> " << (out / "sweep.csv").string() << "\n";
-    std::cout << summary.ranking;
-    return kExitOk;
-  } catch (const sweep::SweepInputError& e) {
-    throw UsageError(e.what());
-  }
+  app::MergeRequest request{.shards = {line.files.begin(), line.files.end()},
+                            .out = vm["out"].as<std::string>()};
+  if (vm.count("rank")) request.rank = vm["rank"].as<std::string>();
+  request.plot = !vm["no-plot"].as<bool>();
+  const app::SweepResult merged = app::merge(request);
+  if (!vm["quiet"].as<bool>())
+    std::cout << "merged " << request.shards.size() << " shards: " << merged.summary.points
+              << " points, " << merged.summary.diverged << " diverged -> "
+              << (request.out / report::layout::kSweepTable).string() << "\n";
+  std::cout << merged.summary.ranking;
+  return kExitOk;
 }
 
 }  // namespace sliderlab::cli

@@ -1,7 +1,7 @@
 #include "cli/run_command.h"
 
+#include "cli/cli_listener.h"
 #include "cli/exit_codes.h"
-#include "cli/output_folder.h"
 #include "cli/runs.h"
 
 namespace sliderlab::cli {
@@ -19,16 +19,11 @@ const RunsCommand kRun{
 int run_main(const std::vector<std::string>& args) {
   std::optional<ParsedRuns> parsed = parse_runs(kRun, runs_options(kRun), args);
   if (!parsed) return kExitOk;
-  RunsOptions& options = parsed->options;
-  std::vector<Run> runs = {{"", scenario::load(options.scenario, load_options(options)), {}, {}}};
-  OutputFolder folder(prepare_output(kRun, options, runs));
-  const std::filesystem::path& out = folder.path();
-  folder.open();
-  write_run(runs.front(), out, {.plot = options.plot, .trace_every = options.trace_every});
-  render_runs(runs, options);
-  folder.commit();
-  if (!options.quiet) print_summary(runs.front(), out);
-  return exit_code(runs);
+  CliListener listener(parsed->options.quiet);
+  const app::RunsResult result = app::run(parsed->options.request, listener);
+  print_render(result.render);
+  if (!parsed->options.quiet) print_summary(result.runs.front());
+  return exit_code(result);
 }
 
 }  // namespace sliderlab::cli

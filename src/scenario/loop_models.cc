@@ -47,7 +47,7 @@ control::PlantModel rigid_plant(const Scenario& s) {
 }  // namespace
 
 ScenarioLoops loop_models(const Scenario& s) {
-  // a two-mass rig is modelled as its rigid body (cli/two_mass_note.h says what that leaves out)
+  // a two-mass rig is modelled as its rigid body (app/two_mass_note.h says what that leaves out)
   return loops_on(s, rigid_plant(s));
 }
 

@@ -104,8 +104,8 @@ bool Simulation::tick(report::TraceSink& sink) {
   return false;
 }
 
-report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
-                        double reference_delay) {
+report::Metrics metrics_of(const RunResult& run, report::TrackedSignal tracked,
+                           double reference_delay) {
   const auto& rows = run.trace.rows;
   report::MetricsPlan plan{tracked, reference_delay, static_cast<long>(rows.size())};
   if (!rows.empty())

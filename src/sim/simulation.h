@@ -88,8 +88,8 @@ struct RunResult {
 };
 
 // The run's tracking metrics, with its divergence; reference_delay is the plant's Td.
-report::Metrics measure(const RunResult& run, report::TrackedSignal tracked,
-                        double reference_delay);
+report::Metrics metrics_of(const RunResult& run, report::TrackedSignal tracked,
+                           double reference_delay);
 
 class Simulation {
  public:

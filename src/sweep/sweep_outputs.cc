@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "report/folder_layout.h"
 #include "report/plot.h"
 #include "report/sweep_plot.h"
 #include "sweep/rank.h"
@@ -13,6 +14,7 @@
 
 namespace sliderlab::sweep {
 namespace fs = std::filesystem;
+namespace layout = report::layout;
 
 namespace {
 
@@ -35,7 +37,7 @@ double cell_value(const std::string& cell, bool diverged) {
 
 SweepSummary write_sweep_outputs(const fs::path& out, const Manifest& manifest, bool plot,
                                  const std::string& rank_metric) {
-  CsvReader csv(out / "sweep.csv");
+  CsvReader csv(out / layout::kSweepTable);
   const size_t settling = csv.column("settling_time_2pct");
   const size_t iae = csv.column("iae");
   const size_t diverged = csv.column("diverged");
@@ -47,10 +49,14 @@ SweepSummary write_sweep_outputs(const fs::path& out, const Manifest& manifest, 
   std::vector<double> settling_times, iaes;
   bool any_settled = false;
   SweepSummary summary;
-  util::AtomicFile md(out / "sweep.md");
-  md.stream() << markdown_head(manifest.scenario_name, csv.header());
+  util::AtomicFile md(out / layout::kSweepMarkdown);
+  const std::string head = markdown_head(manifest.scenario_name, csv.header());
+  md.stream() << head;
+  summary.small_table = head;
   for (std::vector<std::string> cells; csv.next(cells);) {
-    md.stream() << markdown_row(csv.header(), cells);
+    const std::string row = markdown_row(csv.header(), cells);
+    md.stream() << row;
+    if (summary.points < kSmallTableRows) summary.small_table += row;
     const bool bad = cells[diverged] == "true";
     ++summary.points;
     summary.diverged += bad;
@@ -61,11 +67,12 @@ SweepSummary write_sweep_outputs(const fs::path& out, const Manifest& manifest, 
     any_settled = any_settled || !std::isnan(settling_times.back());
   }
   md.commit();
+  if (summary.points > kSmallTableRows) summary.small_table.clear();
   if (plotting && summary.points > 0) {
     const std::string metric = any_settled ? "settling_time_2pct" : "iae";
     report::plot_sweep(axes, any_settled ? settling_times : iaes, metric,
                        manifest.scenario_name + ": " + metric + " over the grid",
-                       out / "sweep.png");
+                       out / layout::kSweepPlot);
   }
   if (ranking) summary.ranking = ranking->text();
   return summary;

@@ -16,10 +16,14 @@
 
 namespace sliderlab::sweep {
 
+// a table worth reading on a screen; a bigger one is in the files only
+inline constexpr std::size_t kSmallTableRows = 24;
+
 struct SweepSummary {
   std::size_t points = 0;
   std::size_t diverged = 0;
-  std::string ranking = {};  // empty without a rank metric
+  std::string ranking = {};      // empty without a rank metric
+  std::string small_table = {};  // sweep.md's text, when it has at most kSmallTableRows rows
 };
 
 // Reads OUT/sweep.csv, writes sweep.md and, when plot and gnuplot is there, sweep.png.

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "sweep/point_measure.h"
+#include "scenario/measure.h"
 #include "test_support.h"
 
 namespace sliderlab {
@@ -62,7 +62,7 @@ TEST_F(Check, RunsTheFilesCasesAndEvaluatesEveryClaimOnTheirMetrics) {
   EXPECT_EQ(c.cases[1].figure, "Fig. 4.1");
   // the metrics are those of the case's scenario measured on its own
   const scenario::Scenario on = scenario::load_text(kHead, "inline.ini");
-  const report::Metrics direct = sweep::measure_point(on);
+  const report::Metrics direct = scenario::measure(on).metrics;
   EXPECT_EQ(c.cases[1].metrics.iae, direct.iae);
   ASSERT_EQ(c.claims.size(), 2u);
   // both claims are evaluated: the same observation, two expectations
@@ -129,10 +129,13 @@ TEST_F(Check, CommandLineKeysApplyToEveryCase) {
   // each case measured as its scenario with the key given directly
   scenario::LoadOptions shorter;
   shorter.command_line = {"--scenario.duration=3"};
-  const report::Metrics off = sweep::measure_point(
-      scenario::load_text(kHead + "[observer]\nenabled = false\n", "inline.ini", shorter));
-  const report::Metrics long_off = sweep::measure_point(
-      scenario::load_text(kHead + "[observer]\nenabled = false\n", "inline.ini"));
+  const report::Metrics off =
+      scenario::measure(
+          scenario::load_text(kHead + "[observer]\nenabled = false\n", "inline.ini", shorter))
+          .metrics;
+  const report::Metrics long_off =
+      scenario::measure(scenario::load_text(kHead + "[observer]\nenabled = false\n", "inline.ini"))
+          .metrics;
   ASSERT_EQ(c.cases.size(), 2u);
   EXPECT_EQ(c.cases[0].metrics.iae, off.iae);
   EXPECT_NE(c.cases[0].metrics.iae, long_off.iae);  // the key did change the run
@@ -153,8 +156,9 @@ TEST_F(Check, AnImportedCaseRunsWithItsOwnFilesKeys) {
                                            claim("cross", "off.iae > there.plain.iae", "holds"));
   const check::ScenarioCheck c = check::check_scenario(file);
   EXPECT_EQ(c.case_names, (std::vector<std::string>{"off", "on", "there.plain"}));
-  const report::Metrics direct = sweep::measure_point(
-      scenario::load_text(other + "[observer]\nenabled = false\n", "inline.ini"));
+  const report::Metrics direct =
+      scenario::measure(scenario::load_text(other + "[observer]\nenabled = false\n", "inline.ini"))
+          .metrics;
   EXPECT_EQ(c.cases[2].metrics.iae, direct.iae);
   ASSERT_EQ(c.claims.size(), 1u);
   EXPECT_EQ(c.claims[0].observed_holds, c.cases[0].metrics.iae > direct.iae);
@@ -198,8 +202,11 @@ TEST_F(Check, ASweepsPointsAreMeasuredOnTheirOwnAndReadWhole) {
   ASSERT_EQ(k.metrics.size(), 3u);
   std::vector<double> iae;
   for (const char* value : {"1", "5", "20"}) {
-    const report::Metrics direct = sweep::measure_point(scenario::load_text(
-        kHead + "[observer]\nmu = 1\nk = " + std::string(value) + "\n", "inline.ini"));
+    const report::Metrics direct =
+        scenario::measure(
+            scenario::load_text(kHead + "[observer]\nmu = 1\nk = " + std::string(value) + "\n",
+                                "inline.ini"))
+            .metrics;
     iae.push_back(direct.iae);
   }
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(k.metrics[i].iae, iae[i]) << i;

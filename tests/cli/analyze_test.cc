@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/analyze_bode.h"
+#include "app/analyze_bode.h"
 #include "cli/cli_support.h"
 #include "control/margins.h"
 #include "scenario/loop_models.h"
@@ -129,10 +129,10 @@ TEST_F(Analyze, BodeDataIsTheClosedFormAndMarksTheMargins) {
   EXPECT_TRUE(gain_row);
   EXPECT_TRUE(phase_row);
   // the plot marks the same margins
-  std::vector<cli::BodeLoop> bode;
+  std::vector<app::BodeLoop> bode;
   for (const control::LoopModel& loop : {loops.velocity, *loops.position})
-    bode.push_back(cli::bode_loop(control::analyze(loop)));
-  const std::string script = cli::bode_script(bode, {"v.csv", "p.csv"}, "t");
+    bode.push_back(app::bode_loop(control::analyze(loop)));
+  const std::string script = app::bode_script(bode, {"v.csv", "p.csv"}, "t");
   EXPECT_NE(script.find("'GM 5.861 dB'"), std::string::npos) << script;
   EXPECT_NE(script.find("'PM 44.16 deg'"), std::string::npos) << script;
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {

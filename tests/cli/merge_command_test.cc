@@ -78,5 +78,21 @@ TEST_F(MergeCommand, AMissingOrDuplicatedShardIsAnErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// merge writes only where any command may: a folder of the user's is refused and untouched
+TEST_F(MergeCommand, AFolderNotWrittenBySliderlabIsRefusedAndUntouched) {
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(sweep(dir_ / ("shard" + std::to_string(i)), std::to_string(i) + "/2").exit_code, 0);
+  const fs::path mine = dir_ / "mine";
+  fs::create_directories(mine);
+  std::ofstream(mine / "notes.txt") << "keep me\n";
+  const testing::CommandResult refused =
+      sliderlab("merge" + shard_dirs({0, 1}) + " --out '" + mine.string() + "'");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--out"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::slurp(mine / "notes.txt"), "keep me\n");
+  EXPECT_FALSE(fs::exists(mine / "sweep.csv"));
+  EXPECT_EQ(sliderlab("merge" + shard_dirs({0, 1}) + " --out /").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace sliderlab

@@ -1,6 +1,6 @@
 // Output folders: a sanitised default under out/, the new-empty-or-marked rule, and a
 // failed command leaving the folder byte for byte as it was.
-#include "cli/output_folder.h"
+#include "app/output_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <fstream>
 #include <map>
 
-#include "cli/command_line.h"
+#include "app/input_error.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace {
 
 namespace fs = std::filesystem;
@@ -56,13 +56,13 @@ TEST(SafeFolderName, StaysOneHarmlessComponent) {
 }
 
 TEST_F(OutputFolderTest, RefusesRootEmptyFilesAndForeignFolders) {
-  EXPECT_THROW(check_output_folder(""), UsageError);
-  EXPECT_THROW(check_output_folder("/"), UsageError);
+  EXPECT_THROW(check_output_folder(""), InputError);
+  EXPECT_THROW(check_output_folder("/"), InputError);
   write(dir_ / "file", "x");
-  EXPECT_THROW(check_output_folder(dir_ / "file"), UsageError);
-  EXPECT_THROW(check_output_folder(dir_ / "file" / "below"), UsageError);
+  EXPECT_THROW(check_output_folder(dir_ / "file"), InputError);
+  EXPECT_THROW(check_output_folder(dir_ / "file" / "below"), InputError);
   write(dir_ / "foreign" / "mine.txt", "keep");
-  EXPECT_THROW(check_output_folder(dir_ / "foreign"), UsageError);
+  EXPECT_THROW(check_output_folder(dir_ / "foreign"), InputError);
   fs::create_directories(dir_ / "empty");
   EXPECT_NO_THROW(check_output_folder(dir_ / "empty"));
   EXPECT_NO_THROW(check_output_folder(dir_ / "new" / "deeper"));
@@ -122,4 +122,4 @@ TEST_F(OutputFolderTest, AFailureLeavesAnEmptyFolderEmpty) {
 }
 
 }  // namespace
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -9,17 +9,17 @@
 #include <fstream>
 #include <regex>
 
+#include "app/report.h"
+#include "app/runs.h"
 #include "check/check.h"
 #include "cli/cli_support.h"
 #include "cli/command_line.h"
-#include "cli/compare_command.h"
-#include "cli/report_sections.h"
 #include "cli/sweep_command.h"
 #include "report/html_page.h"
 #include "report/metric_table.h"
 #include "report/plot.h"
 #include "scenario/load.h"
-#include "sweep/point_measure.h"
+#include "scenario/measure.h"
 #include "util/natural_order.h"
 
 namespace sliderlab::cli {
@@ -112,28 +112,32 @@ TEST_F(ReportCommand, ClaimsReadTheMetricsCompareMeasured) {
     text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 4");
     std::ofstream(folder / (std::string(stem) + ".ini")) << text;
   }
-  ComparedMetrics compared;
+  app::ComparedMetrics compared;
   size_t compare_cases_run = 0;
   for (const char* stem : {"4_5_step_disturbance", "4_8_sine_disturbance"}) {
     const fs::path file = folder / (std::string(stem) + ".ini");
-    std::vector<ComparedCase> measured;
-    compare_cases(
-        {file.string(), "--out", (dir_ / stem).string(), "-q", "--no-plot", "--trace-every", "10"},
-        measured);
+    app::CompareRequest request;
+    request.scenario = file;
+    request.out = dir_ / stem;
+    request.plot = false;
+    request.trace_every = 10;
+    const std::vector<app::Run> measured = app::compare(request).runs;
     compare_cases_run += measured.size();
     // compare's metrics, on every tick whatever --trace-every keeps, are a lone run's
     const scenario::CaseSet set = scenario::cases_of(file);
-    for (const ComparedCase& c : measured)
-      EXPECT_EQ(report::metrics_json(c.metrics),
-                report::metrics_json(sweep::measure_point(
-                    scenario::load(file, scenario::with_case({}, *set.find(c.name))))))
+    for (const app::Run& c : measured)
+      EXPECT_EQ(
+          report::metrics_json(c.metrics),
+          report::metrics_json(
+              scenario::measure(scenario::load(file, scenario::with_case({}, *set.find(c.name))))
+                  .metrics))
           << stem << "/" << c.name;
     compared.add(file, measured);
   }
   const fs::path sine = folder / "4_8_sine_disturbance.ini";
-  const ReportExperiment e{
+  const app::ReportExperiment e{
       sine, "4_8_sine_disturbance", scenario::load(sine), {}, check::prepare_check(sine)};
-  const std::vector<report::ClaimRow> rows = experiment_claims(e, std::cref(compared)).rows;
+  const std::vector<report::ClaimRow> rows = app::experiment_claims(e, std::cref(compared)).rows;
   EXPECT_EQ(compared.measured(), 0u);  // nothing ran twice, the imported case neither
   EXPECT_EQ(compared.reused(), e.claims.cases.size());
   EXPECT_GT(e.claims.cases.size(), 5u);  // 4.8's five and 4.5's uncompensated
@@ -165,7 +169,8 @@ TEST_F(ReportCommand, AClaimOverASweepShowsThePointsItRead) {
     scenario::LoadOptions load;
     load.overrides = {{"observer.k", k}};
     char iae[32];
-    std::snprintf(iae, sizeof iae, "%.4g", sweep::measure_point(scenario::load(file, load)).iae);
+    std::snprintf(iae, sizeof iae, "%.4g",
+                  scenario::measure(scenario::load(file, load)).metrics.iae);
     EXPECT_NE(html.find("<tr><td>" + std::string(k) + "</td><td>" + iae + "</td></tr>"),
               std::string::npos)
         << "k = " << k << ", iae " << iae;

@@ -1,11 +1,11 @@
-// What a report section reads from a scenario file and from compare's table.
-#include "cli/report_sections.h"
+// What a report section reads from a scenario file and from compare's runs.
+#include "app/report_sections.h"
 
 #include <gtest/gtest.h>
 
 #include "cli/cli_support.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace {
 
 TEST(ScenarioHead, SectionAndFiguresFromTheLeadingComment) {
@@ -37,20 +37,27 @@ TEST(ScenarioHead, EveryThesisFileNamesItsSectionAndFigures) {
 }
 
 TEST(MetricsTable, PicksColumnsAndRoundsNumbers) {
-  const report::Table table = metrics_table(
-      "case,iae,ise,settling_time_2pct,overshoot_pct,steady_state_error,max_tail_error,diverged,"
-      "settled,u_rms,stalled\n"
-      "no_friction,1.5333333288302928,0.99,4.523,0,1.385610935067394e-08,3e-08,false,true,1.1875,"
-      "false\nuncompensated,18.74472687919797,17.5,,0,0.93,0.93,false,false,2.76,false\n");
+  app::Run settled{"no_friction", {}};
+  settled.metrics.iae = 1.5333333288302928;
+  settled.metrics.ise = 0.99;
+  settled.metrics.settling_time_2pct = 4.523;
+  settled.metrics.overshoot_pct = 0;
+  settled.metrics.steady_state_error = 1.385610935067394e-08;
+  settled.metrics.max_tail_error = 3e-08;
+  settled.metrics.u_rms = 1.1875;
+  app::Run unsettled{"uncompensated", {}};
+  unsettled.metrics.iae = 18.74472687919797;
+  const report::Table table = metrics_table({settled, unsettled});
   EXPECT_EQ(table.columns, (std::vector<std::string>{"case", "iae", "ise", "settling_time_2pct",
                                                      "overshoot_pct", "steady_state_error",
                                                      "max_tail_error", "u_rms", "diverged"}));
   ASSERT_EQ(table.rows.size(), 2u);
   EXPECT_EQ(table.rows[0], (std::vector<std::string>{"no_friction", "1.533", "0.99", "4.523", "0",
                                                      "1.386e-08", "3e-08", "1.188", "false"}));
+  EXPECT_EQ(table.rows[1][1], "18.74");
   EXPECT_EQ(table.rows[1][3], "-");  // never settled
-  EXPECT_TRUE(metrics_table("").rows.empty());
+  EXPECT_TRUE(metrics_table({}).rows.empty());
 }
 
 }  // namespace
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -1,11 +1,11 @@
 // The report's sweeps file: what it accepts and the one line naming what it refuses.
-#include "cli/report_sweeps.h"
+#include "app/report_sweeps.h"
 
 #include <gtest/gtest.h>
 
-#include "cli/command_line.h"
+#include "app/input_error.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace {
 
 TEST(ReportSweeps, ReadsSectionsInOrder) {
@@ -31,7 +31,7 @@ TEST(ReportSweeps, RefusesWithFileLineAndKey) {
     try {
       parse_report_sweeps(text, "f.cfg");
       ADD_FAILURE() << "accepted: " << text;
-    } catch (const UsageError& e) {
+    } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
       // the words are the file's: the command line is not blamed, nor --force suggested
       EXPECT_EQ(std::string(e.what()).find("command line"), std::string::npos) << e.what();
@@ -63,4 +63,4 @@ TEST(ReportSweeps, RefusesWithFileLineAndKey) {
 }
 
 }  // namespace
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

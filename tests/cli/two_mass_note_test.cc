@@ -1,7 +1,7 @@
 // design and analyze on a two-mass rig: they use the rigid body M_m + M_l, say so, and give
 // the coupling's resonance sqrt(k (M_m + M_l)/(M_m M_l)) and anti-resonance sqrt(k/M_l)
 // with the loop's gain there, against the analytic two-mass values and the analytic loop.
-#include "cli/two_mass_note.h"
+#include "app/two_mass_note.h"
 
 #include <gtest/gtest.h>
 
@@ -21,13 +21,13 @@ TEST(TwoMassNote, FrequenciesAreTheAnalyticTwoMassValues) {
   // models/two_mass_rig.ini: 2 kg motor, 3 kg load, 2000 N/m
   const auto s = testing::load_scenario("[scenario]\nrig = " + testing::kSourceDir +
                                         "/models/two_mass_rig.ini\n");
-  const auto note = cli::two_mass_note(s);
+  const auto note = app::two_mass_note(s);
   ASSERT_TRUE(note);
   EXPECT_EQ(note->rigid_mass, 5.0);
   EXPECT_NEAR(note->resonance, std::sqrt(2000.0 * 5.0 / 6.0), 1e-12);  // 40.82 rad/s
   EXPECT_NEAR(note->anti_resonance, std::sqrt(2000.0 / 3.0), 1e-12);   // 25.82 rad/s
   EXPECT_EQ(s.controller_mass(), 5.0);
-  EXPECT_FALSE(cli::two_mass_note(testing::load_scenario("")));
+  EXPECT_FALSE(app::two_mass_note(testing::load_scenario("")));
 }
 
 class TwoMassCommands : public testing::CommandTest {};

@@ -23,8 +23,10 @@ ALLOWED = {
     "sweep": {"util", "control", "friction", "report", "sim", "scenario"},
     "check": {"util", "control", "friction", "report", "sim", "scenario", "sweep"},
     "render": {"util", "report"},
-    "cli": {"util", "control", "friction", "report", "sim", "scenario", "sweep", "check",
+    "app": {"util", "control", "friction", "report", "sim", "scenario", "sweep", "check",
             "render"},
+    "cli": {"util", "control", "friction", "report", "sim", "scenario", "sweep", "check",
+            "render", "app"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
 

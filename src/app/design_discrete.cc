@@ -1,4 +1,4 @@
-#include "cli/design_discrete.h"
+#include "app/design_discrete.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -11,7 +11,7 @@
 #include "scenario/build.h"
 #include "scenario/loop_models.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 namespace {
 
@@ -119,4 +119,4 @@ void print_discrete_design(std::ostream& out, const scenario::Scenario& s, bool 
   }
 }
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -2,13 +2,13 @@
 // section describing them.
 //
 //   scenario file → its comment head (section, figure numbers, words)
-//     → compare (in process) → OUT/<stem>/compare/: comparison.png (the cases overlaid),
-//       comparison.csv → the metrics table
-//     → each sweep of report_sweeps.cfg → OUT/<stem>/sweep_<name>/: sweep.png (heat map or
-//       line), and for an overlay the points' time responses in overlay.png
-//     → p-p and pi-pi baselines: analyze → OUT/<stem>/analysis/: nyquist.png, bode.png,
-//       the printed margins
-//     → --render: the compare cases as lanes of OUT/<stem>/render/video.mp4 (no frames kept)
+//     → app::compare → OUT/<stem>/compare/: comparison.png (the cases overlaid), the
+//       metrics table from the cases' metrics
+//     → each sweep of report_sweeps.cfg: app::sweep → OUT/<stem>/sweep_<name>/: sweep.png
+//       (heat map or line), and for an overlay the points' time responses in overlay.png
+//     → p-p and pi-pi baselines: app::analyze → OUT/<stem>/analysis/: nyquist.png,
+//       bode.png, the margins as text
+//     → render: the compare cases as lanes of OUT/<stem>/render/video.mp4 (no frames kept)
 //   → report::Section (links relative to OUT), claims left empty for a checker to fill
 #pragma once
 
@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "app/listener.h"
+#include "app/report_sweeps.h"
+#include "app/run.h"
 #include "check/check.h"
-#include "cli/compare_command.h"
-#include "cli/report_sweeps.h"
 #include "report/html_page.h"
-#include "report/trace.h"
 #include "scenario/scenario.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 struct ReportExperiment {
   std::filesystem::path file;  // the scenario file
@@ -43,19 +43,20 @@ ScenarioHead scenario_head(const std::string& file_text);
 
 struct ReportRunOptions {
   bool render = false;
-  bool quiet = false;      // the commands' warnings (unused keys) are not printed
   int video_width = 640;   // px
   int video_height = 360;  // px
 };
 
-// Runs the experiment's commands under out/<stem>/ and returns its section; measured gets
-// the metrics of each case compare ran. Throws what the commands throw (bad input,
-// failure, util::Interrupted).
+// Runs the experiment under out/<stem>/ and returns its section; compared gets the runs
+// of each case compare ran. Warnings (unused keys, the renderer's) go to the listener,
+// each once, when the experiment succeeds or fails, none when it is interrupted. Throws
+// what the calls throw (bad input, failure, util::Interrupted).
 report::Section report_experiment(const ReportExperiment& experiment,
                                   const std::filesystem::path& out, const ReportRunOptions& options,
-                                  std::vector<ComparedCase>& measured);
+                                  std::vector<Run>& compared, Listener& listener = silent());
 
-// comparison.csv as a table with fewer columns and readable numbers
-report::Table metrics_table(const std::string& comparison_csv);
+// The cases' metrics as the page's table: the case, then the report's metrics (fewer
+// columns than comparison.csv) at four significant digits, "-" for none.
+report::Table metrics_table(const std::vector<Run>& runs);
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 inline constexpr std::size_t kMaxReportSweepPoints = 400;
 inline constexpr std::size_t kMaxOverlayPoints = 8;
@@ -34,12 +34,12 @@ struct ReportSweep {
   std::size_t points = 0;         // the grid's size
 };
 
-// The sweeps of text (named source in errors), in file order. Throws UsageError.
+// The sweeps of text (named source in errors), in file order. Throws InputError.
 std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std::string& source);
 
 // DIR/report_sweeps.cfg when it exists (else none), each naming one of scenario_files (file
-// names). Throws UsageError.
+// names). Throws InputError.
 std::vector<ReportSweep> load_report_sweeps(const std::filesystem::path& dir,
                                             const std::vector<std::string>& scenario_files);
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

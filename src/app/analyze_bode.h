@@ -16,7 +16,7 @@
 
 #include "control/stability_verdict.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 struct BodeLoop {
   std::string name;  // the loop's name, e.g. "velocity"
@@ -39,4 +39,4 @@ std::string bode_script(const std::vector<BodeLoop>& loops,
 void plot_bode(const std::vector<BodeLoop>& loops, const std::vector<std::filesystem::path>& csvs,
                const std::string& title, const std::filesystem::path& png);
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

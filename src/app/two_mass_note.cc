@@ -1,4 +1,4 @@
-#include "cli/two_mass_note.h"
+#include "app/two_mass_note.h"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +6,7 @@
 
 #include "sim/two_mass_rig.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace {
 
 std::string number(double x, int precision = 4) {
@@ -77,4 +77,4 @@ nlohmann::json loop_compliance_json(const LoopAtCompliance& at) {
                                                 : nlohmann::json(nullptr)}};
 }
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -1,4 +1,4 @@
-#include "cli/analyze_bode.h"
+#include "app/analyze_bode.h"
 
 #include <cmath>
 #include <numbers>
@@ -7,7 +7,7 @@
 #include "report/plot.h"
 #include "util/decimal.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -137,4 +137,4 @@ void plot_bode(const std::vector<BodeLoop>& loops, const std::vector<std::filesy
                       bode_script(loops, csvs, title));
 }
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

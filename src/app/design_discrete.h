@@ -16,8 +16,8 @@
 
 #include "scenario/spec.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 void print_discrete_design(std::ostream& out, const scenario::Scenario& scenario, bool json);
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

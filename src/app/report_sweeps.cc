@@ -1,4 +1,4 @@
-#include "cli/report_sweeps.h"
+#include "app/report_sweeps.h"
 
 #include <algorithm>
 #include <boost/algorithm/string/classification.hpp>
@@ -6,11 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/command_line.h"
+#include "app/input_error.h"
 #include "sweep/grid.h"
 #include "sweep/sweep_error.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace fs = std::filesystem;
 
 namespace {
@@ -30,7 +30,7 @@ bool is_plain_name(const std::string& name) {
 // the grid's size and shape, checked as `sweep` would check it
 void check_grid(ReportSweep& sweep, const std::string& where) {
   if (sweep.grid.empty() || sweep.grid.size() > 2)
-    throw UsageError(where + ": grid: one or two axes, not " + std::to_string(sweep.grid.size()));
+    throw InputError(where + ": grid: one or two axes, not " + std::to_string(sweep.grid.size()));
   const sweep::GridSource source = sweep::GridSource::in_file(where + ": grid");
   std::vector<sweep::Axis> axes;
   try {
@@ -38,14 +38,14 @@ void check_grid(ReportSweep& sweep, const std::string& where) {
       axes.push_back(sweep::parse_axis(word, kMaxReportSweepPoints, source));
     sweep.points = sweep::Grid(std::move(axes), false, source).size();
   } catch (const sweep::SweepInputError& e) {
-    throw UsageError(e.what());
+    throw InputError(e.what());
   }
   if (sweep.points > kMaxReportSweepPoints)
-    throw UsageError(where + ": grid: " + std::to_string(sweep.points) +
+    throw InputError(where + ": grid: " + std::to_string(sweep.points) +
                      " points; a report sweep " + "runs at most " +
                      std::to_string(kMaxReportSweepPoints));
   if (sweep.overlay && (sweep.grid.size() != 1 || sweep.points > kMaxOverlayPoints))
-    throw UsageError(where + ": overlay: needs one axis of at most " +
+    throw InputError(where + ": overlay: needs one axis of at most " +
                      std::to_string(kMaxOverlayPoints) + " values");
 }
 
@@ -66,18 +66,18 @@ std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std:
       std::string extra;
       words >> sweep.scenario >> sweep.name >> extra;
       if (sweep.scenario.empty() || !is_plain_name(sweep.name) || !extra.empty())
-        throw UsageError(where + ": a section is [SCENARIO.ini NAME], NAME of [A-Za-z0-9_-]");
+        throw InputError(where + ": a section is [SCENARIO.ini NAME], NAME of [A-Za-z0-9_-]");
       for (const ReportSweep& earlier : sweeps)
         if (earlier.scenario == sweep.scenario && earlier.name == sweep.name)
-          throw UsageError(where + ": [" + sweep.scenario + " " + sweep.name + "] is given twice");
+          throw InputError(where + ": [" + sweep.scenario + " " + sweep.name + "] is given twice");
       sweeps.push_back(sweep);
       wheres.push_back(where);
       continue;
     }
     const size_t equals = line.find('=');
     if (equals == std::string::npos)
-      throw UsageError(where + ": expected key = value or [SCENARIO.ini NAME]");
-    if (sweeps.empty()) throw UsageError(where + ": a key before the first [SCENARIO.ini NAME]");
+      throw InputError(where + ": expected key = value or [SCENARIO.ini NAME]");
+    if (sweeps.empty()) throw InputError(where + ": a key before the first [SCENARIO.ini NAME]");
     const std::string key = trimmed_line(line.substr(0, equals));
     const std::string value = trimmed_line(line.substr(equals + 1));
     ReportSweep& sweep = sweeps.back();
@@ -87,14 +87,14 @@ std::vector<ReportSweep> parse_report_sweeps(const std::string& text, const std:
       sweep.grid.push_back(value);
     } else if (key == "set") {
       if (value.find('=') == std::string::npos || value.front() == '-')
-        throw UsageError(where + ": set: write section.key=value, not '" + value + "'");
+        throw InputError(where + ": set: write section.key=value, not '" + value + "'");
       sweep.set.push_back(value);
     } else if (key == "overlay") {
       if (value != "true" && value != "false")
-        throw UsageError(where + ": overlay: true or false, not '" + value + "'");
+        throw InputError(where + ": overlay: true or false, not '" + value + "'");
       sweep.overlay = value == "true";
     } else {
-      throw UsageError(where + ": unknown key '" + key + "' (title, grid, set, overlay)");
+      throw InputError(where + ": unknown key '" + key + "' (title, grid, set, overlay)");
     }
   }
   for (size_t i = 0; i < sweeps.size(); ++i) check_grid(sweeps[i], wheres[i]);
@@ -108,14 +108,14 @@ std::vector<ReportSweep> load_report_sweeps(const fs::path& dir,
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  if (!in && !in.eof()) throw UsageError(file.string() + ": cannot be read");
+  if (!in && !in.eof()) throw InputError(file.string() + ": cannot be read");
   std::vector<ReportSweep> sweeps = parse_report_sweeps(text.str(), file.string());
   for (const ReportSweep& sweep : sweeps)
     if (std::find(scenario_files.begin(), scenario_files.end(), sweep.scenario) ==
         scenario_files.end())
-      throw UsageError(file.string() + ": [" + sweep.scenario + " " + sweep.name +
+      throw InputError(file.string() + ": [" + sweep.scenario + " " + sweep.name +
                        "]: no such scenario in " + dir.string());
   return sweeps;
 }
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -18,7 +18,7 @@
 #include "control/quasi_polynomial.h"
 #include "scenario/scenario.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 struct TwoMassNote {
   double motor_mass = 0;      // M_m, kg
@@ -48,4 +48,4 @@ LoopAtCompliance loop_at_compliance(const TwoMassNote& note, const control::Quas
 std::string loop_compliance_text(const LoopAtCompliance& at);
 nlohmann::json loop_compliance_json(const LoopAtCompliance& at);
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

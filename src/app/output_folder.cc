@@ -1,13 +1,13 @@
-#include "cli/output_folder.h"
+#include "app/output_folder.h"
 
 #include <unistd.h>
 
 #include <stdexcept>
 
-#include "cli/command_line.h"
+#include "app/input_error.h"
 #include "util/atomic_file.h"
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,9 +38,10 @@ fs::path default_output_folder(std::string_view name, std::string_view suffix) {
 
 void check_output_folder(const fs::path& path) {
   const auto refuse = [&](const std::string& why) {
-    throw UsageError("command line: --out: '" + path.string() + "' " + why);
+    throw InputError("command line: --out: '" + path.string() + "' " + why, "out");
   };
-  if (path.empty()) throw UsageError("command line: --out: empty; name a folder (or drop --out)");
+  if (path.empty())
+    throw InputError("command line: --out: empty; name a folder (or drop --out)", "out");
   if (fs::absolute(path).lexically_normal() == fs::absolute(path).root_path())
     refuse("is the root folder; name a new folder");
   std::error_code error;
@@ -108,4 +109,4 @@ OutputFolder::~OutputFolder() {
   if (earlier_) fs::rename(*earlier_, path_, ignored);
 }
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

@@ -1,6 +1,6 @@
-// A point's metrics, measured as it runs, are those of a plain run of its scenario held
-// whole in memory.
-#include "sweep/point_measure.h"
+// A scenario's metrics, measured as it runs, are those of a plain run of it held whole in
+// memory.
+#include "scenario/measure.h"
 
 #include <gtest/gtest.h>
 
@@ -8,18 +8,19 @@
 #include "report/metrics.h"
 #include "test_support.h"
 
-namespace sliderlab::sweep {
+namespace sliderlab::scenario {
 namespace {
 
-TEST(PointMeasure, MetricsAreThoseOfAPlainRunHeldInMemory) {
+TEST(Measure, MetricsAreThoseOfAPlainRunHeldInMemory) {
   scenario::LoadOptions load;
   load.command_line = {"--scenario.duration=2", "--observer.k=10"};
   const scenario::Scenario s =
       scenario::load(testing::kSourceDir + "/scenarios/thesis/4_1_step.ini", load);
   const sim::RunResult plain = testing::run(s);
   const report::Metrics expected = testing::position_metrics(plain, s.delay);
-  EXPECT_EQ(report::metrics_json(measure_point(s)), report::metrics_json(expected));
+  EXPECT_EQ(report::metrics_json(measure(s).metrics), report::metrics_json(expected));
+  EXPECT_FALSE(measure(s).benchmark);  // no benchmark.kind, no quantities
 }
 
 }  // namespace
-}  // namespace sliderlab::sweep
+}  // namespace sliderlab::scenario

@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-namespace sliderlab::cli {
+namespace sliderlab::app {
 
 // name's characters outside [A-Za-z0-9._+-] become '_', a leading '.' too, and the
 // result is cut to 80 bytes; "" gives "unnamed". Always one harmless path component.
@@ -27,7 +27,7 @@ std::filesystem::path default_output_folder(std::string_view name, std::string_v
 // The file a command puts in every folder it writes, so a later run may replace it.
 inline constexpr const char* kOutputMarker = ".sliderlab";
 
-// Throws UsageError ("command line: --out: ...") unless path may be written: new, an
+// Throws InputError ("command line: --out: ...") unless path may be written: new, an
 // empty folder, or a folder holding the marker. An empty path and "/" are refused.
 void check_output_folder(const std::filesystem::path& path);
 
@@ -55,4 +55,4 @@ class OutputFolder {
   bool committed_ = false;
 };
 
-}  // namespace sliderlab::cli
+}  // namespace sliderlab::app

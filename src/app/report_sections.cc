@@ -1,0 +1,237 @@
+#include "app/report_sections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "app/analyze.h"
+#include "app/output_folder.h"
+#include "app/render_request.h"
+#include "app/runs.h"
+#include "app/sweep.h"
+#include "report/folder_layout.h"
+#include "report/metric_table.h"
+#include "report/plot.h"
+#include "scenario/measure.h"
+#include "util/interrupt.h"
+
+namespace sliderlab::app {
+namespace fs = std::filesystem;
+namespace layout = report::layout;
+
+ScenarioHead scenario_head(const std::string& file_text) {
+  ScenarioHead head;
+  std::istringstream lines(file_text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    if (line[first] != '#' && line[first] != ';') break;
+    const size_t words = line.find_first_not_of("#; \t", first);
+    if (words == std::string::npos) continue;
+    head.comment += (head.comment.empty() ? "" : " ") + line.substr(words);
+  }
+  while (!head.comment.empty() && (head.comment.back() == '\r' || head.comment.back() == ' '))
+    head.comment.pop_back();
+  std::smatch match;
+  if (std::regex_search(head.comment, match, std::regex(R"([Ss]ection ([0-9]+\.[0-9]+))")))
+    head.section = match[1];
+  const std::regex figure(R"(Figs?\. ?[0-9]+\.[0-9]+(\s*[-–]\s*[0-9]+\.[0-9]+)?)");
+  for (auto it = std::sregex_iterator(head.comment.begin(), head.comment.end(), figure);
+       it != std::sregex_iterator(); ++it) {
+    const std::string found = it->str();
+    if (head.figures.find(found) == std::string::npos)
+      head.figures += (head.figures.empty() ? "" : ", ") + found;
+  }
+  return head;
+}
+
+namespace {
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// a CSV cell as the page shows it: a number at four significant digits, "-" for none
+std::string readable(const std::string& cell) {
+  if (cell.empty()) return "-";
+  char* end = nullptr;
+  const double x = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size()) return cell;  // a flag
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", x);
+  return buffer;
+}
+
+// Each warning line once (compare, sweep and the renderer warn of the same unused key),
+// passed on only when the experiment was not interrupted.
+class DistinctWarnings : public Listener {
+ public:
+  void warning(const std::string& line) override {
+    if (std::find(lines_.begin(), lines_.end(), line) == lines_.end()) lines_.push_back(line);
+  }
+  void add_lines(const std::string& text) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) warning(line);
+  }
+  void pass_on(Listener& to) const {
+    for (const std::string& line : lines_) to.warning(line);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+// a link to out/relative when the file is there (a figure needs gnuplot on PATH)
+void add_if_written(std::vector<report::Link>& links, const fs::path& out,
+                    const std::string& relative, const std::string& caption) {
+  if (fs::exists(out / relative)) links.push_back({relative, caption});
+}
+
+// the points' time responses of a one-axis sweep, one case per value
+void plot_overlay(const ReportExperiment& e, const ReportSweep& sweep, const SweepResult& swept) {
+  if (swept.manifest.axes.size() != 1) return;
+  const sweep::Axis& axis = swept.manifest.axes.front();
+  const std::string name = axis.key.substr(axis.key.find('.') + 1);
+  std::vector<report::PlotCase> cases;
+  for (size_t i = 0; i < axis.values.size(); ++i)
+    cases.push_back({name + " = " + axis.values[i],
+                     swept.out / layout::point_folder(i) / layout::kTrace,
+                     e.scenario.observer_enabled, nullptr});
+  report::plot_cases(cases, e.scenario.name + ": " + sweep.title,
+                     scenario::tracked_signal(e.scenario), swept.out / "overlay.png");
+}
+
+void run_sweeps(const ReportExperiment& e, const fs::path& out, report::Section& section,
+                Listener& listener) {
+  for (const ReportSweep& sweep : e.sweeps) {
+    util::throw_if_interrupted();
+    const std::string folder = e.stem + "/sweep_" + sweep.name;
+    SweepRequest request{.scenario = e.file, .out = out / folder, .grid = sweep.grid};
+    for (const std::string& key : sweep.set) request.keys.push_back("--" + key);
+    request.traces = sweep.overlay;
+    const SweepResult swept = app::sweep(request, listener);
+    const std::string caption = sweep.title + " (" + std::to_string(sweep.points) + " points)";
+    if (sweep.overlay && report::plotting_available()) {
+      plot_overlay(e, sweep, swept);
+      add_if_written(section.sweeps, out, folder + "/overlay.png", sweep.title);
+    }
+    add_if_written(section.sweeps, out, folder + "/" + layout::kSweepPlot, caption);
+    section.files.push_back({folder + "/" + layout::kSweepTable, "sweep " + sweep.name + " (csv)"});
+  }
+}
+
+void run_analysis(const ReportExperiment& e, const fs::path& out, report::Section& section) {
+  const scenario::ControllerType type = e.scenario.controller_type;
+  if (type != scenario::ControllerType::p_p && type != scenario::ControllerType::pi_pi) return;
+  const std::string folder = e.stem + "/analysis";
+  OutputFolder written(out / folder);
+  const Analysis analysis = analyze(e.scenario);
+  written.open();
+  write_analysis(analysis, written.path(), true);
+  written.commit();
+  section.stability_text = analysis_text(analysis);
+  add_if_written(section.stability, out, folder + "/nyquist.png",
+                 "Nyquist curves of the loops (analyze)");
+  add_if_written(section.stability, out, folder + "/bode.png",
+                 "Bode |L|, |S|, |T| and arg L per loop, margins marked (analyze)");
+  section.files.push_back({folder + "/margins.csv", "margins (csv)"});
+}
+
+void render_video(const ReportExperiment& e, const fs::path& out, const ReportRunOptions& options,
+                  const std::vector<Run>& runs, report::Section& section,
+                  DistinctWarnings& warnings) {
+  if (!options.render) return;
+  const std::string folder = e.stem + "/" + layout::kRender;
+  RenderRequest request;
+  request.options.out_dir = out / folder;
+  request.options.width = options.video_width;
+  request.options.height = options.video_height;
+  request.options.png = false;
+  for (const Run& run : runs) request.lanes.push_back({run.name, run.dir});
+  warnings.add_lines(render_lanes(request, true).warnings);
+  if (fs::exists(out / folder / "video.mp4"))
+    section.video = report::Link{folder + "/video.mp4",
+                                 "the cases as lanes, " + std::to_string(options.video_width) +
+                                     " x " + std::to_string(options.video_height) + " px"};
+  else
+    section.video_note = "no video: ffmpeg is not on PATH";
+}
+
+report::Section run_experiment(const ReportExperiment& e, const fs::path& out,
+                               const ReportRunOptions& options, std::vector<Run>& compared,
+                               DistinctWarnings& warnings) {
+  const ScenarioHead head = scenario_head(read_text(e.file));
+  report::Section section;
+  section.id = e.stem;
+  section.title = (head.section.empty() ? "" : "section " + head.section + ": ") + e.scenario.name;
+  section.description = e.scenario.description;
+  section.comment = head.comment;
+  section.figures = head.figures;
+  const std::string compare = e.stem + "/compare";
+  CompareRequest request;
+  request.scenario = e.file;
+  request.out = out / compare;
+  // the traces kept at about 100 rows a second: enough for a 30 fps video, a tenth of the
+  // disk at dt = 1 ms; metrics and figures still use every tick
+  request.trace_every = std::max(1L, std::lround(0.01 / e.scenario.dt));
+  compared = app::compare(request, warnings).runs;
+  section.metrics = metrics_table(compared);
+  add_if_written(section.panels, out, compare + "/" + layout::kComparisonPlot,
+                 "position against its reference, velocity, force, and actual (solid) against "
+                 "estimated (dashed) friction; the cases overlaid");
+  section.files.push_back({compare + "/comparison.csv", "metrics of every case (csv)"});
+  section.files.push_back({compare + "/comparison.md", "(markdown)"});
+  run_sweeps(e, out, section, warnings);
+  util::throw_if_interrupted();
+  run_analysis(e, out, section);
+  util::throw_if_interrupted();
+  render_video(e, out, options, compared, section, warnings);
+  return section;
+}
+
+}  // namespace
+
+report::Table metrics_table(const std::vector<Run>& runs) {
+  std::vector<const report::MetricSpec*> shown;
+  for (const report::MetricSpec& spec : report::metric_table())
+    if ((spec.outputs & report::kReport) && (spec.outputs & report::kColumns))
+      shown.push_back(&spec);
+  report::Table table;
+  table.columns.push_back("case");
+  for (const report::MetricSpec* spec : shown) table.columns.push_back(spec->name);
+  for (const Run& run : runs) {
+    std::vector<std::string> row{run.name};
+    for (const report::MetricSpec* spec : shown)
+      row.push_back(readable(report::csv_cell(spec->value(run.metrics))));
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+report::Section report_experiment(const ReportExperiment& e, const fs::path& out,
+                                  const ReportRunOptions& options, std::vector<Run>& compared,
+                                  Listener& listener) {
+  DistinctWarnings warnings;
+  try {
+    report::Section section = run_experiment(e, out, options, compared, warnings);
+    warnings.pass_on(listener);
+    return section;
+  } catch (const util::Interrupted&) {
+    throw;  // what a sweep says when stopped (how to resume it) is dropped: a report starts afresh
+  } catch (...) {
+    warnings.pass_on(listener);
+    throw;
+  }
+}
+
+}  // namespace sliderlab::app
