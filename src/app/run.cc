@@ -45,7 +45,7 @@ void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
   scenario::Measurement measured = scenario::measure(s, &rows);
   trace.commit();
   run.metrics = std::move(measured.metrics);
-  run.benchmark = std::move(measured.benchmark);
+  run.benchmark = measured.benchmark;
   run.dir = dir;
   std::string metrics = report::metrics_json(run.metrics);
   if (run.benchmark) metrics = sim::with_benchmark(metrics, *run.benchmark);
@@ -57,7 +57,7 @@ void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
 void measure_run(Run& run) {
   scenario::Measurement measured = scenario::measure(run.scenario);
   run.metrics = std::move(measured.metrics);
-  run.benchmark = std::move(measured.benchmark);
+  run.benchmark = measured.benchmark;
 }
 
 std::vector<std::string> check_runs(const std::vector<Run>& runs) {

@@ -29,7 +29,7 @@ fs::path prepare(const RunsRequest& request, const std::string& suffix,
                  std::optional<render::RenderOptions>& render, const std::vector<Run>& runs,
                  Listener& listener) {
   const scenario::Scenario& first = runs.front().scenario;
-  const fs::path out = request.out ? *request.out : default_output_folder(first.name, suffix);
+  fs::path out = request.out ? *request.out : default_output_folder(first.name, suffix);
   check_output_folder(out);
   for (const std::string& line : check_runs(runs)) listener.warning(line);
   if (request.render) {
