@@ -101,7 +101,7 @@ std::string seconds(double t) {
 // so a whole trace ends in [D - s, D) for a run of D seconds; one row short ends at D - 2 s.
 report::Trace read_run_trace(const fs::path& trace_csv) {
   report::Trace trace = report::read_trace_csv(trace_csv);
-  std::ifstream metrics(trace_csv.parent_path() / "metrics.json");
+  std::ifstream metrics(trace_csv.parent_path() / layout::kMetrics);
   if (!metrics || trace.rows.size() < 2) return trace;
   const nlohmann::json json = nlohmann::json::parse(metrics, nullptr, false);
   if (json.is_discarded() || !json.contains("duration") || !json["duration"].is_number())
@@ -257,13 +257,13 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       lanes.push_back({lane_label(fs::absolute(dir).parent_path()), read_run_trace(dir)});
       continue;
     }
-    if (!fs::exists(dir / "trace.csv") && fs::exists(dir / "comparison.csv")) {
+    if (!fs::exists(dir / layout::kTrace) && fs::exists(dir / layout::kComparisonTable)) {
       // a compare output: the known cases in their order, then any others by name
       std::vector<std::string> cases(std::begin(kCaseOrder), std::end(kCaseOrder));
       std::vector<std::string> others;
       for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
         const std::string name = entry.path().filename().string();
-        if (entry.is_directory() && fs::exists(entry.path() / "trace.csv") &&
+        if (entry.is_directory() && fs::exists(entry.path() / layout::kTrace) &&
             std::find(cases.begin(), cases.end(), name) == cases.end())
           others.push_back(name);
       }
@@ -271,20 +271,20 @@ std::vector<Lane> load_lanes(const std::vector<fs::path>& dirs) {
       cases.insert(cases.end(), others.begin(), others.end());
       const size_t before = lanes.size();
       for (const std::string& name : cases)
-        if (fs::exists(dir / name / "trace.csv"))
-          lanes.push_back({name, read_run_trace(dir / name / "trace.csv")});
+        if (fs::exists(dir / name / layout::kTrace))
+          lanes.push_back({name, read_run_trace(dir / name / layout::kTrace)});
       if (lanes.size() == before)
-        throw std::runtime_error((dir / "comparison.csv").string() +
+        throw std::runtime_error((dir / layout::kComparisonTable).string() +
                                  ": no case subdirectory holds a trace.csv");
       continue;
     }
-    if (!fs::exists(dir / "trace.csv") && fs::exists(dir / "sweep.csv")) {
+    if (!fs::exists(dir / layout::kTrace) && fs::exists(dir / layout::kSweepTable)) {
       const std::vector<Lane> points = load_sweep(dir);
       lanes.insert(lanes.end(), points.begin(), points.end());
       continue;
     }
     if (!fs::exists(dir)) throw std::runtime_error(dir.string() + ": no such directory");
-    lanes.push_back({lane_label(dir), read_run_trace(dir / "trace.csv")});
+    lanes.push_back({lane_label(dir), read_run_trace(dir / layout::kTrace)});
   }
   return lanes;
 }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "app/input_error.h"
 #include "control/frequency_response.h"
 #include "control/stability_verdict.h"
+#include "report/folder_layout.h"
 #include "report/plot.h"
 #include "scenario/loop_models.h"
 #include "scenario/scenario.h"
@@ -20,6 +20,7 @@
 namespace sliderlab::app {
 
 namespace fs = std::filesystem;
+namespace layout = report::layout;
 using control::LoopAnalysis;
 using control::LoopModel;
 
@@ -282,7 +283,7 @@ void write_analysis(const Analysis& a, const fs::path& dir, bool plot) {
   try {
     std::vector<std::pair<std::string, fs::path>> curves;
     for (const LoopReport& r : a.loops) {
-      const fs::path csv = dir / ("nyquist_" + r.analysis.model.name + ".csv");
+      const fs::path csv = dir / layout::nyquist_file(r.analysis.model.name);
       util::write_file_atomically(csv, nyquist_csv(r.analysis));
       curves.emplace_back(r.analysis.model.name, csv);
       // the actuator loop of a cascade sets the velocity gain's critical value: keep its curve
@@ -291,21 +292,22 @@ void write_analysis(const Analysis& a, const fs::path& dir, bool plot) {
         actuator.model = *r.gain_loop;
         const control::QuasiRational L = r.gain_loop->loop();
         actuator.nyquist = control::nyquist_curve(L, 1e-3, control::frequency_range(L).omega_max);
-        util::write_file_atomically(dir / "nyquist_actuator.csv", nyquist_csv(actuator));
-        curves.emplace_back("actuator (position loop closed)", dir / "nyquist_actuator.csv");
+        const fs::path actuator_csv = dir / layout::nyquist_file("actuator");
+        util::write_file_atomically(actuator_csv, nyquist_csv(actuator));
+        curves.emplace_back("actuator (position loop closed)", actuator_csv);
       }
     }
     std::vector<fs::path> bode_files;
     for (const BodeLoop& loop : a.bode) {
-      bode_files.push_back(dir / ("bode_" + loop.name + ".csv"));
+      bode_files.push_back(dir / layout::bode_file(loop.name));
       util::write_file_atomically(bode_files.back(), bode_csv(loop));
     }
-    util::write_file_atomically(dir / "margins.csv", margins_csv(a.bode));
-    util::write_file_atomically(dir / "analysis.json", analysis_json(a).dump(2) + "\n");
+    util::write_file_atomically(dir / layout::kMargins, margins_csv(a.bode));
+    util::write_file_atomically(dir / layout::kAnalysis, analysis_json(a).dump(2) + "\n");
     if (plot && report::plotting_available()) {
-      plot_nyquist(curves, "Nyquist: " + name, dir / "nyquist.png");
+      plot_nyquist(curves, "Nyquist: " + name, dir / layout::kNyquistPlot);
       plot_bode(a.bode, bode_files, "Bode: " + name + " (linear model: no friction, no observer)",
-                dir / "bode.png");
+                dir / layout::kBodePlot);
     }
   } catch (const std::exception& e) {
     throw std::runtime_error(dir.string() + ": " + e.what());

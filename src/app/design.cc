@@ -267,7 +267,7 @@ DesignedLoop design_from_parameters(const LoopParameters& p) {
     // the engine blames its parameters by these names; anything else is the objective's
     std::string field = "objective";
     if (const auto* blamed = dynamic_cast<const util::FieldError*>(&e))
-      for (const char* known : {"K", "delay", "alpha4", "alpha5", "wd"})
+      for (const char* known : kLoopParameterNames)
         if (blamed->field() == known) field = known;
     throw InputError("--" + field + ": " + e.what(), field);
   }

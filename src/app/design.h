@@ -7,6 +7,7 @@
 //   (app/design_discrete.h)
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ namespace sliderlab::app {
 std::string smith_design(const std::vector<scenario::DesignedLoop>& loops, bool json);
 std::string scenario_design(const scenario::Scenario& scenario, bool json);
 std::string discrete_design(const scenario::Scenario& scenario, bool json);
+
+// The parameters' names, as the design engine blames them and `design` takes them as flags.
+inline constexpr std::array<const char*, 6> kLoopParameterNames = {"objective", "K",      "delay",
+                                                                   "alpha4",    "alpha5", "wd"};
 
 // One Smith loop's parameters, as `design --objective ... --K ... --delay ...` gives them.
 struct LoopParameters {

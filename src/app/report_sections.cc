@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <fstream>
-#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -140,11 +138,11 @@ void run_analysis(const ReportExperiment& e, const fs::path& out, report::Sectio
   write_analysis(analysis, written.path(), true);
   written.commit();
   section.stability_text = analysis_text(analysis);
-  add_if_written(section.stability, out, folder + "/nyquist.png",
+  add_if_written(section.stability, out, folder + "/" + layout::kNyquistPlot,
                  "Nyquist curves of the loops (analyze)");
-  add_if_written(section.stability, out, folder + "/bode.png",
+  add_if_written(section.stability, out, folder + "/" + layout::kBodePlot,
                  "Bode |L|, |S|, |T| and arg L per loop, margins marked (analyze)");
-  section.files.push_back({folder + "/margins.csv", "margins (csv)"});
+  section.files.push_back({folder + "/" + layout::kMargins, "margins (csv)"});
 }
 
 void render_video(const ReportExperiment& e, const fs::path& out, const ReportRunOptions& options,
@@ -189,8 +187,9 @@ report::Section run_experiment(const ReportExperiment& e, const fs::path& out,
   add_if_written(section.panels, out, compare + "/" + layout::kComparisonPlot,
                  "position against its reference, velocity, force, and actual (solid) against "
                  "estimated (dashed) friction; the cases overlaid");
-  section.files.push_back({compare + "/comparison.csv", "metrics of every case (csv)"});
-  section.files.push_back({compare + "/comparison.md", "(markdown)"});
+  section.files.push_back(
+      {compare + "/" + layout::kComparisonTable, "metrics of every case (csv)"});
+  section.files.push_back({compare + "/" + layout::kComparisonMarkdown, "(markdown)"});
   run_sweeps(e, out, section, warnings);
   util::throw_if_interrupted();
   run_analysis(e, out, section);

@@ -120,10 +120,12 @@ RunsResult compare(const CompareRequest& request, Listener& listener) {
   const fs::path& out = result.out = folder.path();
   // each run keeps only its columns for the overlaid figure, on the span of them all
   std::vector<report::PlotRecorder> overlays;
-  if (request.plot && report::plotting_available())
+  if (request.plot && report::plotting_available()) {
+    const report::PlotAxis span = plot_axis(runs);
     for (const Run& run : runs)
       overlays.emplace_back(run.name, run.scenario.observer_enabled,
-                            scenario::tracked_signal(run.scenario), plot_axis(runs));
+                            scenario::tracked_signal(run.scenario), span);
+  }
   folder.open();
   listener.started("compare", runs.size(), "cases");
   std::vector<std::vector<std::string>> labels;

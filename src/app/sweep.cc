@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "app/input_error.h"
@@ -103,14 +104,9 @@ void check_axes(const SweepRequest& request, const sweep::Grid& grid) {
 // (relative or absolute), which differs between shards started from other folders.
 std::string keys_only(const std::string& resolved_ini) {
   std::string keys;
-  size_t start = 0;
-  while (start < resolved_ini.size()) {
-    size_t end = resolved_ini.find('\n', start);
-    if (end == std::string::npos) end = resolved_ini.size();
-    const std::string line = resolved_ini.substr(start, end - start);
+  std::istringstream lines(resolved_ini);
+  for (std::string line; std::getline(lines, line);)
     if (!line.empty() && line.front() != '#') keys += line + "\n";
-    start = end + 1;
-  }
   return keys;
 }
 

@@ -36,8 +36,6 @@ po::options_description design_options() {
   return desc;
 }
 
-const char* const kDesignFlags[] = {"objective", "K", "delay", "alpha4", "alpha5", "wd"};
-
 DesignedLoop design_from_flags(const po::variables_map& vm) {
   if (!vm.count("objective") && !vm.count("K") && !vm.count("delay"))
     throw UsageError("missing SCENARIO.ini, or a design from --objective, --K and --delay");
@@ -76,7 +74,7 @@ int design_main(const std::vector<std::string>& args) {
   std::ostringstream out;
   // a design flag means a design from flags: every other word is then out of place
   std::optional<std::string> flag;
-  for (const char* name : kDesignFlags)
+  for (const char* name : app::kLoopParameterNames)
     if (!flag && vm.count(name)) flag = name;
   if (!flag && !vm["loop"].defaulted()) flag = "loop";
   if (flag || !line.file) {

@@ -7,6 +7,7 @@
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "render/render.h"
+#include "report/folder_layout.h"
 
 namespace sliderlab::render {
 namespace po = boost::program_options;
@@ -149,7 +150,8 @@ int render_lanes_main(const std::vector<std::string>& args) {
 
   std::vector<Lane> lanes;
   for (size_t i = 0; i < dirs.size(); ++i)
-    lanes.push_back({labels[i], report::read_trace_csv(fs::path(dirs[i]) / "trace.csv")});
+    lanes.push_back(
+        {labels[i], report::read_trace_csv(fs::path(dirs[i]) / report::layout::kTrace)});
   const RenderResult result = render_lanes(lanes, options);
   if (!vm["quiet"].as<bool>())
     std::printf("rendered %d frames%s%s\n", result.frames, result.video.empty() ? "" : " -> ",

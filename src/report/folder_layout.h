@@ -25,8 +25,10 @@ inline constexpr const char* kResolvedScenario = "scenario.ini";
 inline constexpr const char* kPlot = "plot.png";
 inline constexpr const char* kRender = "render";
 
-// a compare folder: stem of its table files (.csv, .md) and its overlaid figure
+// a compare folder: stem of its table files, the files, and its overlaid figure
 inline constexpr const char* kComparison = "comparison";
+inline constexpr const char* kComparisonTable = "comparison.csv";
+inline constexpr const char* kComparisonMarkdown = "comparison.md";
 inline constexpr const char* kComparisonPlot = "comparison.png";
 
 // a sweep folder
@@ -40,10 +42,23 @@ inline constexpr std::array<const char*, 5> kSweepFiles = {
     kSweepManifest, kSweepTable, kSweepPartial, kSweepMarkdown, kSweepPlot};
 inline constexpr std::string_view kPointPrefix = "point_";
 
+// an analysis folder
+inline std::string nyquist_file(const std::string& loop) {
+  return "nyquist_" + loop + ".csv";
+}
+inline std::string bode_file(const std::string& loop) {
+  return "bode_" + loop + ".csv";
+}
+inline constexpr const char* kMargins = "margins.csv";
+inline constexpr const char* kAnalysis = "analysis.json";
+inline constexpr const char* kNyquistPlot = "nyquist.png";
+inline constexpr const char* kBodePlot = "bode.png";
+
 // "point_007": the folder of a sweep point's kept trace (--traces)
 std::string point_folder(std::size_t index);
-// the point index of a point folder's name, or nullopt-like npos for another name
+// what point_index gives for a name that is not a point folder's
 inline constexpr std::size_t kNotAPoint = static_cast<std::size_t>(-1);
+// the point index of a point folder's name ("point_007" → 7), else kNotAPoint
 std::size_t point_index(std::string_view folder_name);
 
 // How many of a sweep.csv header's columns come before the metrics: "point" and the grid

@@ -3,12 +3,14 @@
 #include <fstream>
 #include <memory>
 
+#include "report/folder_layout.h"
 #include "sweep/sweep_error.h"
 #include "sweep/sweep_table.h"
 #include "util/atomic_file.h"
 
 namespace sliderlab::sweep {
 namespace fs = std::filesystem;
+namespace layout = report::layout;
 
 namespace {
 
@@ -16,14 +18,14 @@ namespace {
 std::vector<fs::path> checked_shards(const std::vector<fs::path>& dirs, const fs::path& out,
                                      Manifest& first) {
   if (dirs.empty()) throw SweepInputError("no shard folders given");
-  first = read_manifest(dirs.front() / "sweep.json");
+  first = read_manifest(dirs.front() / layout::kSweepManifest);
   std::vector<fs::path> by_index(first.shard.count);
   for (const fs::path& dir : dirs) {
     std::error_code error;
     if (fs::equivalent(dir, out, error))
       throw SweepInputError("command line: --out: " + out.string() +
                             " is one of the shards; merge into another folder");
-    const Manifest m = read_manifest(dir / "sweep.json");
+    const Manifest m = read_manifest(dir / layout::kSweepManifest);
     const std::string difference = first_difference(first, m, false);
     if (!difference.empty())
       throw SweepInputError(dir.string() + ": not a shard of the sweep in " +
@@ -36,7 +38,7 @@ std::vector<fs::path> checked_shards(const std::vector<fs::path>& dirs, const fs
       throw SweepInputError("shard " + m.shard.text() + " given twice: " + slot.string() + " and " +
                             dir.string());
     slot = dir;
-    if (!fs::exists(dir / "sweep.csv"))
+    if (!fs::exists(dir / layout::kSweepTable))
       throw SweepInputError(dir.string() + ": shard " + m.shard.text() +
                             " is unfinished (no sweep.csv; finish it with --resume)");
   }
@@ -65,7 +67,7 @@ Manifest merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
   std::string header;
   std::vector<std::unique_ptr<std::ifstream>> inputs;
   for (const fs::path& dir : shards) {
-    inputs.push_back(std::make_unique<std::ifstream>(dir / "sweep.csv", std::ios::binary));
+    inputs.push_back(std::make_unique<std::ifstream>(dir / layout::kSweepTable, std::ios::binary));
     std::string line;
     const bool read = static_cast<bool>(std::getline(*inputs.back(), line));
     if (header.empty() && read &&
@@ -73,21 +75,22 @@ Manifest merge_shards(const std::vector<fs::path>& dirs, const fs::path& out) {
          line.starts_with(grid_header.substr(0, grid_header.size() - 1) + ",benchmark_")))
       header = line + "\n";
     if (!read || line + "\n" != header)
-      throw SweepInputError((dir / "sweep.csv").string() + ": not the header of this grid");
+      throw SweepInputError((dir / layout::kSweepTable).string() + ": not the header of this grid");
   }
   const bool created = !fs::exists(out);
   try {
     fs::create_directories(out);
-    util::AtomicFile csv(out / "sweep.csv");
+    util::AtomicFile csv(out / layout::kSweepTable);
     csv.stream() << header;
     const size_t n = shards.size();
     for (size_t p = 0; p < merged.total; ++p)
-      csv.stream() << next_row(*inputs[p % n], shards[p % n] / "sweep.csv", p);
+      csv.stream() << next_row(*inputs[p % n], shards[p % n] / layout::kSweepTable, p);
     for (size_t i = 0; i < n; ++i)
       if (inputs[i]->peek() != std::char_traits<char>::eof())
-        throw SweepInputError((shards[i] / "sweep.csv").string() + ": rows past the grid's end");
+        throw SweepInputError((shards[i] / layout::kSweepTable).string() +
+                              ": rows past the grid's end");
     merged.shard = {};
-    util::write_file_atomically(out / "sweep.json", manifest_json(merged));
+    util::write_file_atomically(out / layout::kSweepManifest, manifest_json(merged));
     csv.commit();
   } catch (...) {
     if (created) fs::remove_all(out);
