@@ -68,11 +68,22 @@ if(SLIDERLAB_WERROR)
   target_compile_options(sliderlab_warnings INTERFACE -Werror)
 endif()
 
+# Each library's include root holds its own folder only (a link to it, so "sim/x.h" names
+# the source file), and a target sees the roots of what it links: a header of a library
+# not linked, or above, does not compile.
+function(sliderlab_include_root target folder)
+  get_filename_component(leaf ${folder} NAME)
+  set(root ${PROJECT_BINARY_DIR}/include/${leaf})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${leaf} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 # One library per folder of src/, sources picked up by name so a new block is one file.
 function(sliderlab_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cc)
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  sliderlab_include_root(${name} ${folder})
   target_link_libraries(${name} PRIVATE sliderlab_warnings PUBLIC ${ARGN})
 endfunction()
 
@@ -84,11 +95,13 @@ sliderlab_library(sliderlab_friction src/friction sliderlab_util PkgConfig::MUPA
 # control: fixed compensation evaluates the identified friction model
 sliderlab_library(sliderlab_control src/control sliderlab_util sliderlab_friction Eigen3::Eigen)
 # report writes what friction computes (its curves) as CSV
-sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction Eigen3::Eigen
-                  nlohmann_json::nlohmann_json)
+# sim owns the rows a run makes (sim/trace.h); it writes and measures nothing
 sliderlab_library(sliderlab_sim src/sim sliderlab_util sliderlab_control sliderlab_friction
-                  sliderlab_report PkgConfig::BULLET)
-sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim
+                  PkgConfig::BULLET)
+# report writes and measures the rows sim makes, and the curves friction computes
+sliderlab_library(sliderlab_report src/report sliderlab_util sliderlab_friction sliderlab_sim
+                  Eigen3::Eigen nlohmann_json::nlohmann_json)
+sliderlab_library(sliderlab_scenario src/scenario sliderlab_util sliderlab_sim sliderlab_report
                   Boost::program_options)
 # sweep: grids, the point pool, rows on disk, resume, shards and merge; its manifest
 # records the version
@@ -104,7 +117,7 @@ sliderlab_library(sliderlab_check src/check sliderlab_scenario sliderlab_sweep s
 # refuses bad render options with these and never links libOSMesa (whose LLVM costs every
 # process ~70 ms and ~50 MB at start)
 add_library(sliderlab_render_check STATIC render/frame_timeline.cc render/render_check.cc)
-target_include_directories(sliderlab_render_check PUBLIC ${PROJECT_SOURCE_DIR})
+sliderlab_include_root(sliderlab_render_check render)
 target_link_libraries(sliderlab_render_check PUBLIC sliderlab_util sliderlab_report
                       PRIVATE sliderlab_warnings)
 
@@ -129,7 +142,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS src/cli/*.cc)
 # main.cc is the executable; render_entry.cc and render_main.cc are sliderlab-render's
 list(FILTER cli_sources EXCLUDE REGEX "/(main|render_entry|render_main)\\.cc$")
 add_library(sliderlab_cli STATIC ${cli_sources})
-target_include_directories(sliderlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+sliderlab_include_root(sliderlab_cli src/cli)
 target_link_libraries(sliderlab_cli PRIVATE sliderlab_warnings PUBLIC sliderlab_app)
 if(TARGET sliderlab_render)
   # the drawing runs in sliderlab-render, started beside sliderlab

@@ -10,13 +10,13 @@
 #include <string>
 
 #include "report/plot.h"
+#include "scenario/measured_run.h"
 #include "scenario/scenario.h"
-#include "sim/measured_run.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using sliderlab::report::TrackedSignal;
+using sliderlab::sim::TrackedSignal;
 
 constexpr int kTicks = 20000;
 
@@ -30,7 +30,8 @@ void InMemoryThenMeasured(benchmark::State& state) {
   const auto& s = scenario41();
   for (auto _ : state) {
     const auto run = sliderlab::sim::Simulation(sliderlab::scenario::build_simulation(s)).run();
-    benchmark::DoNotOptimize(sliderlab::sim::metrics_of(run, TrackedSignal::position, s.delay).iae);
+    benchmark::DoNotOptimize(
+        sliderlab::scenario::metrics_of(run, TrackedSignal::position, s.delay).iae);
   }
   state.SetItemsProcessed(state.iterations() * kTicks);
 }
@@ -38,19 +39,19 @@ BENCHMARK(InMemoryThenMeasured)->Unit(benchmark::kMillisecond);
 
 void MeasuredOnly(benchmark::State& state) {
   const auto& s = scenario41();
-  const sliderlab::sim::SetupBuilder build = [&s] {
+  const sliderlab::scenario::SetupBuilder build = [&s] {
     return sliderlab::scenario::build_simulation(s);
   };
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        sliderlab::sim::simulate_measured(build, TrackedSignal::position, s.delay).iae);
+        sliderlab::scenario::simulate_measured(build, TrackedSignal::position, s.delay).iae);
   state.SetItemsProcessed(state.iterations() * kTicks);
 }
 BENCHMARK(MeasuredOnly)->Unit(benchmark::kMillisecond);
 
 void MeasuredPlottedAndWritten(benchmark::State& state) {
   const auto& s = scenario41();
-  const sliderlab::sim::SetupBuilder build = [&s] {
+  const sliderlab::scenario::SetupBuilder build = [&s] {
     return sliderlab::scenario::build_simulation(s);
   };
   const fs::path csv = fs::temp_directory_path() /
@@ -59,9 +60,9 @@ void MeasuredPlottedAndWritten(benchmark::State& state) {
     sliderlab::report::TraceWriter writer(csv);
     sliderlab::report::PlotRecorder plot("", true, TrackedSignal::position,
                                          sliderlab::report::PlotAxis::of_run(kTicks, s.dt));
-    sliderlab::report::TraceSinks rows({&writer, &plot});
+    sliderlab::sim::TraceSinks rows({&writer, &plot});
     benchmark::DoNotOptimize(
-        sliderlab::sim::simulate_measured(build, TrackedSignal::position, s.delay, &rows).iae);
+        sliderlab::scenario::simulate_measured(build, TrackedSignal::position, s.delay, &rows).iae);
     writer.commit();
   }
   fs::remove(csv);

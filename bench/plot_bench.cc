@@ -16,10 +16,10 @@
 namespace {
 
 namespace fs = std::filesystem;
-using sliderlab::report::TrackedSignal;
+using sliderlab::sim::TrackedSignal;
 
-const sliderlab::report::Trace& trace_of(double duration) {
-  static std::map<double, sliderlab::report::Trace> traces;
+const sliderlab::sim::Trace& trace_of(double duration) {
+  static std::map<double, sliderlab::sim::Trace> traces;
   auto it = traces.find(duration);
   if (it == traces.end()) {
     sliderlab::scenario::LoadOptions options;

@@ -16,11 +16,11 @@ using sliderlab::render::Lane;
 using sliderlab::render::RenderOptions;
 
 // A damped step response with friction and a converging estimate: busy enough to be fair.
-sliderlab::report::Trace bench_trace(double duration, double gain, double friction) {
-  sliderlab::report::Trace trace;
+sliderlab::sim::Trace bench_trace(double duration, double gain, double friction) {
+  sliderlab::sim::Trace trace;
   const double dt = 1e-3;
   for (int k = 0; k * dt <= duration + 1e-12; ++k) {
-    sliderlab::report::TraceRow row;
+    sliderlab::sim::TraceRow row;
     row.t = k * dt;
     row.r_p = 0.5 * (1 + std::sin(0.6 * row.t - 1.5));
     row.p = gain * 0.5 * (1 + std::sin(0.6 * (row.t - 0.3) - 1.5));

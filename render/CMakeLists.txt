@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER render_sources EXCLUDE REGEX "/(frame_timeline|render_check)\\.cc$")
 add_library(sliderlab_render STATIC ${render_sources})
-target_include_directories(sliderlab_render PUBLIC ${PROJECT_SOURCE_DIR})
+sliderlab_include_root(sliderlab_render render)
 # never add -lGL here: linked together with OSMesa it renders nothing
 target_link_libraries(sliderlab_render
   PUBLIC sliderlab_util sliderlab_report sliderlab_render_check

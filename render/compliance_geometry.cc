@@ -9,12 +9,12 @@ constexpr int kZigzags = 8;  // points of a drawn spring
 
 }  // namespace
 
-double compliance_link(const Props& props, const report::Trace& trace) {
+double compliance_link(const Props& props, const sim::Trace& trace) {
   double closing = 0;  // m
-  for (const report::TraceRow& row : trace.rows) {
-    const bool two_mass = (trace.extras & report::kTraceLoad) != 0;
+  for (const sim::TraceRow& row : trace.rows) {
+    const bool two_mass = (trace.extras & sim::kTraceLoad) != 0;
     if (two_mass) closing = std::max(closing, row.p_motor - row.p_load);
-    if (trace.extras & report::kTraceAnchor)
+    if (trace.extras & sim::kTraceAnchor)
       closing = std::max(closing, (two_mass ? row.p_load : row.p) - row.x_anchor);
   }
   return 2.0 * props.slider_width + closing;
@@ -27,20 +27,20 @@ Box slider_box(const Props& props, double x, const Color& color) {
       {x - half_width, 0, -half_depth}, {x + half_width, props.slider_height, half_depth}, color};
 }
 
-ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row,
-                                 report::TraceExtras extras, double slider_x, double link) {
+ComplianceScene compliance_scene(const Props& props, const sim::TraceRow& row,
+                                 sim::TraceExtras extras, double slider_x, double link) {
   ComplianceScene scene;
   const double half_width = 0.5 * props.slider_width;
   // the body the anchor spring pulls: the load on a two-mass rig, else the slider
   double outer_x = slider_x;
   double offset = 0;  // how far right of its trace position the outer body is drawn
-  if (extras & report::kTraceLoad) {
+  if (extras & sim::kTraceLoad) {
     offset = link;
     outer_x = row.p_load + offset;
     scene.load = slider_box(props, outer_x, {0.35, 0.60, 0.95});
     scene.springs.push_back({slider_x + half_width, outer_x - half_width});
   }
-  if (extras & report::kTraceAnchor) {
+  if (extras & sim::kTraceAnchor) {
     const double post_x = row.x_anchor + offset + link;
     const double post_half = 0.1 * props.slider_width;
     scene.anchor = Box{{post_x - post_half, 0, -0.5 * props.slider_depth},
@@ -51,8 +51,8 @@ ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row
   return scene;
 }
 
-double compliance_extent(const Props& props, const report::TraceRow& row,
-                         report::TraceExtras extras, double slider_x, double link) {
+double compliance_extent(const Props& props, const sim::TraceRow& row, sim::TraceExtras extras,
+                         double slider_x, double link) {
   const ComplianceScene scene = compliance_scene(props, row, extras, slider_x, link);
   double right = slider_x;
   if (scene.load) right = std::max(right, scene.load->hi.x);

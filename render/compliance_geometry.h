@@ -33,18 +33,18 @@ struct ComplianceScene {
 // the gap the drawn link adds between a body and the next, m: two slider widths, plus
 // the most the trace ever closes that gap (the motor ahead of the load, the outer body
 // past its anchor), so a drawn body never runs into the next one
-double compliance_link(const Props& props, const report::Trace& trace);
+double compliance_link(const Props& props, const sim::Trace& trace);
 // the slider box at x (its centre), m
 Box slider_box(const Props& props, double x, const Color& color);
 
 // what to draw for row, given the trace's optional groups and its compliance_link; the
 // slider (motor) is at slider_x, m
-ComplianceScene compliance_scene(const Props& props, const report::TraceRow& row,
-                                 report::TraceExtras extras, double slider_x, double link);
+ComplianceScene compliance_scene(const Props& props, const sim::TraceRow& row,
+                                 sim::TraceExtras extras, double slider_x, double link);
 
 // the rightmost x the compliance scene of row reaches, m (slider_x without a part)
-double compliance_extent(const Props& props, const report::TraceRow& row,
-                         report::TraceExtras extras, double slider_x, double link);
+double compliance_extent(const Props& props, const sim::TraceRow& row, sim::TraceExtras extras,
+                         double slider_x, double link);
 
 // a spring's zigzag at height y on the plane z, as line pairs, added to mesh.overlay_lines
 void add_spring(Mesh3D& mesh, const ComplianceScene::Spring& spring, double y, double z,

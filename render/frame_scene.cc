@@ -10,7 +10,7 @@
 namespace sliderlab::render {
 namespace {
 
-using report::TraceRow;
+using sim::TraceRow;
 
 constexpr Color kFrameBackground{0.08, 0.09, 0.11};
 constexpr Color kSkyTop{0.15, 0.17, 0.21};
@@ -43,8 +43,8 @@ std::string format(const char* pattern, double value) {
 }
 
 // where the slider is drawn: the motor on a two-mass rig, else p
-double slider_x(const report::Trace& trace, const TraceRow& row) {
-  return trace.extras & report::kTraceLoad ? row.p_motor : row.p;
+double slider_x(const sim::Trace& trace, const TraceRow& row) {
+  return trace.extras & sim::kTraceLoad ? row.p_motor : row.p;
 }
 
 // The rail shows every p and r_p of every lane, and a rig's load body and anchor (drawn a
@@ -54,7 +54,7 @@ SceneLayout make_layout(const std::vector<Lane>& lanes, const RenderOptions& opt
   double hi = -INFINITY;
   bool compliant = false;
   for (const Lane& lane : lanes) {
-    compliant = compliant || (lane.trace.extras & (report::kTraceLoad | report::kTraceAnchor));
+    compliant = compliant || (lane.trace.extras & (sim::kTraceLoad | sim::kTraceAnchor));
     for (const TraceRow& row : lane.trace.rows) {
       lo = std::min({lo, row.p, row.r_p});
       hi = std::max({hi, row.p, row.r_p});
@@ -197,7 +197,7 @@ void SceneBuilder::build_lane(int index, double t, LaneScene& scene) const {
   };
   scene.command = arrow(command(lane, now), props.arrow_y_command, kCommand);
   // on a two-mass rig each body's own friction at that body (F, the HUD's, is their sum)
-  const bool two_mass = (lane.trace.extras & report::kTraceLoad) != 0;
+  const bool two_mass = (lane.trace.extras & sim::kTraceLoad) != 0;
   scene.friction = arrow(-(two_mass ? now.F_motor : now.F), props.arrow_y_friction, kFriction);
   if (two_mass && scene.compliance.load) {
     const double load_x = 0.5 * (scene.compliance.load->lo.x + scene.compliance.load->hi.x);

@@ -28,7 +28,7 @@ namespace sliderlab::render {
 // One lane of one frame.
 struct LaneScene {
   std::string label;
-  report::TraceRow now;        // the lane's trace sampled at the frame's time
+  sim::TraceRow now;           // the lane's trace sampled at the frame's time
   Box slider;                  // at p
   Box reference_ghost;         // at r_p, drawn as edges, slightly larger than the slider
   ComplianceScene compliance;  // a load body, an anchor and their springs, when the rig has them
@@ -81,17 +81,17 @@ class SceneBuilder {
  private:
   struct LaneSource {
     std::string label;
-    report::Trace trace;
+    sim::Trace trace;
     bool command_is_delayed = true;  // u_delayed when the trace has it, else u
     double link = 0;                 // compliance_link of the trace, m
   };
-  double command(const LaneSource& lane, const report::TraceRow& row) const {
+  double command(const LaneSource& lane, const sim::TraceRow& row) const {
     return lane.command_is_delayed ? row.u_delayed : row.u;
   }
   void build_backdrop(int lane, Painter2D& under) const;
   void build_lane(int lane, double t, LaneScene& scene) const;
   void build_labels(int lane, const LaneScene& scene, Painter2D& over) const;
-  void build_hud(int lane, const report::TraceRow& now, Painter2D& over) const;
+  void build_hud(int lane, const sim::TraceRow& now, Painter2D& over) const;
   void build_chart_labels(const StripChart& chart, int columns, Painter2D& over) const;
 
   Timeline timeline_;

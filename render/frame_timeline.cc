@@ -29,7 +29,7 @@ double checked_trace_end(const std::vector<Lane>& lanes) {
     if (lane.trace.rows.empty())
       throw std::runtime_error("render: " + name + ": trace has no rows");
     double previous = -INFINITY;
-    for (const report::TraceRow& row : lane.trace.rows) {
+    for (const sim::TraceRow& row : lane.trace.rows) {
       for (const double value : {row.t, row.r_p, row.p, row.u, row.u_delayed, row.F, row.F_hat})
         if (!std::isfinite(value))
           throw std::runtime_error("render: " + name +

@@ -99,8 +99,8 @@ std::string seconds(double t) {
 // at a line boundary reads as a valid, shorter run otherwise. Rows are spaced by
 // s = t_1 - t_0 (dt, or N dt with --trace-every N, whose last row is the run's last tick),
 // so a whole trace ends in [D - s, D) for a run of D seconds; one row short ends at D - 2 s.
-report::Trace read_run_trace(const fs::path& trace_csv) {
-  report::Trace trace = report::read_trace_csv(trace_csv);
+sim::Trace read_run_trace(const fs::path& trace_csv) {
+  sim::Trace trace = report::read_trace_csv(trace_csv);
   std::ifstream metrics(trace_csv.parent_path() / layout::kMetrics);
   if (!metrics || trace.rows.size() < 2) return trace;
   const nlohmann::json json = nlohmann::json::parse(metrics, nullptr, false);

@@ -38,7 +38,7 @@ struct RenderOptions {
 // One case drawn as a horizontal band of the frame; lanes are stacked top to bottom.
 struct Lane {
   std::string label;
-  report::Trace trace;
+  sim::Trace trace;
 };
 
 struct RenderResult {

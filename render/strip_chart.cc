@@ -7,7 +7,7 @@
 
 namespace sliderlab::render {
 
-using report::TraceRow;
+using sim::TraceRow;
 
 Range value_range(const std::vector<Lane>& lanes, double start, double end,
                   std::initializer_list<double TraceRow::*> fields, double minimum_span) {
@@ -38,7 +38,7 @@ Range value_range(const std::vector<Lane>& lanes, double start, double end,
   return {lo - pad, hi + pad};
 }
 
-std::vector<float> chart_polyline(const report::Trace& trace, double TraceRow::*field, double start,
+std::vector<float> chart_polyline(const sim::Trace& trace, double TraceRow::*field, double start,
                                   double end, const PixelRect& plot, const Range& range) {
   const int columns = std::max(plot.width, 1);
   const double slice = (end - start) / columns;

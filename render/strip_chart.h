@@ -31,13 +31,13 @@ struct Range {
 // middle to at least minimum_span and padded by 8 % each side so lines clear the frame.
 // Shared over lanes so the charts compare at a glance.
 Range value_range(const std::vector<Lane>& lanes, double start, double end,
-                  std::initializer_list<double report::TraceRow::*> fields, double minimum_span);
+                  std::initializer_list<double sim::TraceRow::*> fields, double minimum_span);
 
 inline constexpr int kChartVerticesPerColumn = 4;
 
 // kChartVerticesPerColumn vertices (x, y in image px) per plot column of the field over [start,
 // end] (s); values map linearly from range onto the plot's height (hi at the top), clamped to it.
-std::vector<float> chart_polyline(const report::Trace& trace, double report::TraceRow::*field,
+std::vector<float> chart_polyline(const sim::Trace& trace, double sim::TraceRow::*field,
                                   double start, double end, const PixelRect& plot,
                                   const Range& range);
 

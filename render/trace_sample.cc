@@ -6,7 +6,7 @@
 namespace sliderlab::render {
 namespace {
 
-using report::TraceRow;
+using sim::TraceRow;
 
 constexpr std::array<double TraceRow::*, 6> kStates = {
     &TraceRow::r_p, &TraceRow::r_v, &TraceRow::v_ref, &TraceRow::p, &TraceRow::v, &TraceRow::t};
@@ -16,7 +16,7 @@ constexpr std::array<double TraceRow::*, 3> kExtraStates = {&TraceRow::p_motor, 
 constexpr std::array<double TraceRow::*, 7> kForces = {
     &TraceRow::u,     &TraceRow::u_delayed, &TraceRow::F,     &TraceRow::F_hat,
     &TraceRow::a_hat, &TraceRow::d,         &TraceRow::F_comp};
-static_assert(kStates.size() + kForces.size() == report::kTraceColumns.size(),
+static_assert(kStates.size() + kForces.size() == sim::kTraceColumns.size(),
               "every column is a state or a force");
 
 // A frame time computed as start + k·step may miss a row's time by rounding.
@@ -28,7 +28,7 @@ bool is_held(double TraceRow::*field) {
   return std::find(kForces.begin(), kForces.end(), field) != kForces.end();
 }
 
-TraceRow sample_at(const report::Trace& trace, double t) {
+TraceRow sample_at(const sim::Trace& trace, double t) {
   const auto& rows = trace.rows;
   if (t <= rows.front().t) return rows.front();
   if (t >= rows.back().t) return rows.back();

@@ -13,12 +13,12 @@
 namespace sliderlab::render {
 
 // True for the columns that are piecewise constant over a tick (held, not interpolated).
-bool is_held(double report::TraceRow::*field);
+bool is_held(double sim::TraceRow::*field);
 
 // The trace at time t (s): states interpolated, forces held, as above; before the first row
 // it is the first row, after the last row the last. A t within a billionth of a tick of a
 // row counts as that row, so frame times that land on a row read it. The trace must have
 // rows.
-report::TraceRow sample_at(const report::Trace& trace, double t);
+sim::TraceRow sample_at(const sim::Trace& trace, double t);
 
 }  // namespace sliderlab::render

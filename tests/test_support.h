@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "report/metrics.h"
+#include "scenario/measured_run.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 
@@ -31,11 +32,11 @@ inline sim::RunResult run_file(const std::string& relative_path,
 }
 
 inline report::Metrics position_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return sim::metrics_of(r, report::TrackedSignal::position, delay);
+  return scenario::metrics_of(r, sim::TrackedSignal::position, delay);
 }
 
 inline report::Metrics velocity_metrics(const sim::RunResult& r, double delay = 0.2) {
-  return sim::metrics_of(r, report::TrackedSignal::velocity, delay);
+  return scenario::metrics_of(r, sim::TrackedSignal::velocity, delay);
 }
 
 }  // namespace sliderlab::testing

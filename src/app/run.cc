@@ -41,7 +41,7 @@ void write_run(Run& run, const fs::path& dir, const RunOutputs& outputs) {
   if (outputs.plot && report::plotting_available())
     plot.emplace(run.name, s.observer_enabled, scenario::tracked_signal(s),
                  report::PlotAxis::of_run(planned_ticks(s), s.dt));
-  report::TraceSinks rows({&trace, plot ? &*plot : nullptr, outputs.overlay});
+  sim::TraceSinks rows({&trace, plot ? &*plot : nullptr, outputs.overlay});
   scenario::Measurement measured = scenario::measure(s, &rows);
   trace.commit();
   run.metrics = std::move(measured.metrics);

@@ -36,7 +36,7 @@ fs::path prepare(const RunsRequest& request, const std::string& suffix,
     render = request.render;
     render->out_dir = out / layout::kRender;
     // checked against a stand-in trace of the run's length
-    report::Trace span;
+    sim::Trace span;
     span.rows.resize(2);
     span.rows[1].t = first.duration - first.dt;
     try {

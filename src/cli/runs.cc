@@ -102,7 +102,7 @@ std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
 void print_summary(const app::Run& run) {
   const report::Metrics& m = run.metrics;
   const scenario::Scenario& s = run.scenario;
-  const bool position = m.tracked == report::TrackedSignal::position;
+  const bool position = m.tracked == sim::TrackedSignal::position;
   std::printf("%s%s%s\n", s.name.c_str(), run.name.empty() ? "" : " / ", run.name.c_str());
   if (!s.description.empty()) std::printf("  %s\n", s.description.c_str());
   std::printf("  %s, %.4g s at dt = %.4g s\n", scenario::describe_run(s).c_str(), s.duration, s.dt);

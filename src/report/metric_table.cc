@@ -136,8 +136,8 @@ const MetricSpec* find_metric(const std::string& name) {
   return nullptr;
 }
 
-std::string metric_unit(const MetricSpec& spec, TrackedSignal tracked) {
-  const bool position = tracked == TrackedSignal::position;
+std::string metric_unit(const MetricSpec& spec, sim::TrackedSignal tracked) {
+  const bool position = tracked == sim::TrackedSignal::position;
   std::string unit = spec.unit;
   if (unit.rfind("e^2", 0) == 0) return (position ? "m^2" : "(m/s)^2") + unit.substr(3);
   if (unit == "e" || unit.rfind("e ", 0) == 0) return (position ? "m" : "m/s") + unit.substr(1);

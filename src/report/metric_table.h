@@ -59,7 +59,7 @@ std::vector<std::string> metric_names(MetricOutput output);
 const MetricSpec* find_metric(const std::string& name);
 
 // The unit with "e" replaced by the tracked error's unit ("m s" for IAE in position mode).
-std::string metric_unit(const MetricSpec& spec, TrackedSignal tracked);
+std::string metric_unit(const MetricSpec& spec, sim::TrackedSignal tracked);
 
 // A CSV cell: shortest round-trip decimal, true/false, or "" for none.
 std::string csv_cell(const MetricValue& value);

@@ -34,7 +34,7 @@ void judge_settling(long rows, long last_outside, double settled_from, double ba
   if (last_outside + 1 >= rows) add("ends outside the 2 % band");
   if (m.tail_error_pp > band)
     add("tail error swings " +
-        quantity(m.tail_error_pp, m.tracked == TrackedSignal::position ? "m" : "m/s") +
+        quantity(m.tail_error_pp, m.tracked == sim::TrackedSignal::position ? "m" : "m/s") +
         " p-p, more than 2 % of the reference");
   if (m.tail_u_pp > force_limit)
     add("tail command u swings " + newtons(m.tail_u_pp) + " p-p, more than " +
@@ -54,7 +54,7 @@ bool same_value(double a, double b) {
 
 }  // namespace
 
-void StallWatch::add(const TraceRow& row, double breakaway) {
+void StallWatch::add(const sim::TraceRow& row, double breakaway) {
   const double applied = std::abs(row.u_delayed + row.F_comp + row.d);
   peak_applied_ = std::max(peak_applied_, applied);
   largest_breakaway_ = std::max(largest_breakaway_, breakaway);
@@ -135,13 +135,8 @@ MetricsAccumulator::MetricsAccumulator(const MetricsPlan& plan)
     throw std::invalid_argument("metrics: the reference delay must be >= 0 s");
 }
 
-void MetricsAccumulator::use_stall(const StallWatch& stall) {
-  stall_ = stall;
-  stall_given_ = true;
-}
-
-void MetricsAccumulator::add(const TraceRow& row, double breakaway) {
-  const bool position = plan_.tracked == TrackedSignal::position;
+void MetricsAccumulator::add(const sim::TraceRow& row, double breakaway) {
+  const bool position = plan_.tracked == sim::TrackedSignal::position;
   const double reference = position ? row.r_p : row.r_v;
   const double output = position ? row.p : row.v;
   const double e = reference - output;
@@ -154,7 +149,7 @@ void MetricsAccumulator::add(const TraceRow& row, double breakaway) {
   sum_squares_ += row.u * row.u;
   u_peak_ = std::max(u_peak_, std::abs(row.u));
   peak_velocity_ = std::max(peak_velocity_, std::abs(row.v));
-  if (!stall_given_) stall_.add(row, breakaway);
+  stall_.add(row, breakaway);
   if (rows_ == 0) settled_from_ = row.t;
   if (std::abs(e) > band_)
     last_outside_ = rows_;
@@ -200,8 +195,8 @@ void MetricsAccumulator::start_tail(double dt) {
 }
 
 // the tail's sums, ranges and samples; rows arrive here in order, each once
-void MetricsAccumulator::add_timed(const TraceRow& row, double e) {
-  const bool position = plan_.tracked == TrackedSignal::position;
+void MetricsAccumulator::add_timed(const sim::TraceRow& row, double e) {
+  const bool position = plan_.tracked == sim::TrackedSignal::position;
   const double reference = position ? row.r_p : row.r_v;
   const long index = timed_rows_++;
   double delayed_reference = 0.0;
@@ -249,7 +244,7 @@ std::optional<Metrics> MetricsAccumulator::finish() {
   m.peak_velocity = peak_velocity_;
   m.u_total_variation = u_total_variation_;
   m.u_rms = std::sqrt(sum_squares_ / static_cast<double>(rows_));
-  if (plan_.breakaway || stall_given_) stall_.apply(m);
+  if (plan_.breakaway) stall_.apply(m);
   const size_t count = tail_error_.size();
   m.max_tail_error = tail_max_;
   m.steady_state_error = count ? tail_sum_ / static_cast<double>(count) : 0.0;
@@ -267,13 +262,14 @@ std::optional<Metrics> MetricsAccumulator::finish() {
   return m;
 }
 
-Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay,
+Metrics compute_metrics(const sim::Trace& trace, sim::TrackedSignal tracked, double reference_delay,
                         const std::vector<double>& breakaway) {
   const auto& rows = trace.rows;
   MetricsPlan plan{tracked, reference_delay, static_cast<long>(rows.size()), 0.0,
                    !rows.empty() && breakaway.size() == rows.size()};
   if (!rows.empty())
-    plan.final_reference = tracked == TrackedSignal::position ? rows.back().r_p : rows.back().r_v;
+    plan.final_reference =
+        tracked == sim::TrackedSignal::position ? rows.back().r_p : rows.back().r_v;
   MetricsAccumulator accumulator(plan);
   for (size_t i = 0; i < rows.size(); ++i)
     accumulator.add(rows[i], plan.breakaway ? breakaway[i] : 0.0);

@@ -41,7 +41,7 @@
 // last Td (for the delayed error). The final reference, needed from the first row on for
 // the settling band and the overshoot, is planned too (the reference signal at the last
 // row's t). A run that stops early (diverged) misses its plan, and finish() says so: it is
-// measured again against the rows it gave (sim/measured_run.h). compute_metrics feeds a
+// measured again against the rows it gave (scenario/measured_run.h). compute_metrics feeds a
 // whole trace, whose plan it knows, through the same accumulator.
 #pragma once
 
@@ -57,13 +57,8 @@
 
 namespace sliderlab::report {
 
-enum class TrackedSignal { position, velocity };
-constexpr std::array<util::EnumName<TrackedSignal>, 2> enum_names(TrackedSignal) {
-  return {{{TrackedSignal::position, "position"}, {TrackedSignal::velocity, "velocity"}}};
-}
-
 struct Metrics {
-  TrackedSignal tracked = TrackedSignal::position;
+  sim::TrackedSignal tracked = sim::TrackedSignal::position;
   double iae = 0;
   double ise = 0;
   std::optional<double> settling_time_2pct;
@@ -113,8 +108,8 @@ struct ValueRange {
 // where the applied force came closest to the break-away.
 class StallWatch {
  public:
-  void add(const TraceRow& row, double breakaway);  // breakaway at row.t, N
-  void apply(Metrics& m) const;                     // breakaway_force ... stall
+  void add(const sim::TraceRow& row, double breakaway);  // breakaway at row.t, N
+  void apply(Metrics& m) const;                          // breakaway_force ... stall
 
  private:
   double peak_applied_ = 0, largest_breakaway_ = 0;
@@ -125,19 +120,17 @@ class StallWatch {
 
 // What the accumulator must know before the first row.
 struct MetricsPlan {
-  TrackedSignal tracked = TrackedSignal::position;
+  sim::TrackedSignal tracked = sim::TrackedSignal::position;
   double reference_delay = 0;  // Td, s, >= 0, for steady_state_error_delayed
   long rows = 0;               // rows the run will give
   double final_reference = 0;  // tracked reference of its last row
   bool breakaway = true;       // rows carry the break-away force (false: no stall verdict)
 };
 
-class MetricsAccumulator : public TraceSink {
+class MetricsAccumulator : public sim::TraceSink {
  public:
   explicit MetricsAccumulator(const MetricsPlan& plan);
-  void add(const TraceRow& row, double breakaway) override;
-  // the stall verdict from a watch kept elsewhere, in place of the rows' break-away
-  void use_stall(const StallWatch& stall);
+  void add(const sim::TraceRow& row, double breakaway) override;
   // The metrics, or nullopt when the rows did not follow the plan (a run that stopped
   // early: run it again with actual_plan()). diverged and divergence are left to the caller.
   // Call once, after the last row.
@@ -146,13 +139,13 @@ class MetricsAccumulator : public TraceSink {
 
  private:
   void start_tail(double dt);  // once dt is known: the tail's start and the reference lag
-  void add_timed(const TraceRow& row, double e);
+  void add_timed(const sim::TraceRow& row, double e);
 
   MetricsPlan plan_;
   double band_ = 0;  // settling band, from the planned final reference
   long rows_ = 0;
-  long timed_rows_ = 0;  // rows the tail has seen
-  TraceRow first_{};     // row 0, measured once dt is known
+  long timed_rows_ = 0;    // rows the tail has seen
+  sim::TraceRow first_{};  // row 0, measured once dt is known
   double first_e_ = 0;
   bool timed_ = false;  // dt known
   double dt_ = 0, tail_start_ = 0;
@@ -162,7 +155,6 @@ class MetricsAccumulator : public TraceSink {
   double iae_ = 0, ise_ = 0, sum_squares_ = 0, u_peak_ = 0, u_total_variation_ = 0;
   double peak_velocity_ = 0;
   StallWatch stall_;
-  bool stall_given_ = false;
   long last_outside_ = -1;           // last row outside the band
   double settled_from_ = 0;          // t of the row after it (row 0's t when none)
   double worst_past_reference_ = 0;  // largest (y - r_final) sign(r_final)
@@ -175,8 +167,8 @@ class MetricsAccumulator : public TraceSink {
 
 // reference_delay: Td, s, for steady_state_error_delayed; breakaway: the rig friction's
 // break-away force at each row's t, N (empty: unknown, no stall verdict)
-Metrics compute_metrics(const Trace& trace, TrackedSignal tracked, double reference_delay = 0,
-                        const std::vector<double>& breakaway = {});
+Metrics compute_metrics(const sim::Trace& trace, sim::TrackedSignal tracked,
+                        double reference_delay = 0, const std::vector<double>& breakaway = {});
 // dominant frequency of evenly spaced samples, Hz, as tail_error_frequency_hz above
 std::optional<double> dominant_frequency(std::vector<double> samples, double dt);
 

@@ -127,7 +127,7 @@ const std::vector<std::string>& case_colours() {
 
 namespace {
 
-using Value = std::function<double(const TraceRow&)>;
+using Value = std::function<double(const sim::TraceRow&)>;
 
 struct SeriesSpec {
   std::string label;  // legend text after the case name
@@ -143,13 +143,14 @@ struct PanelSpec {
   std::vector<SeriesSpec> series;
 };
 
-std::vector<PanelSpec> panels_for(TrackedSignal tracked) {
-  const Value r_p = [](const TraceRow& r) { return r.r_p; };
-  const Value r_v = [](const TraceRow& r) { return r.r_v; };
-  const SeriesSpec v{"v", [](const TraceRow& r) { return r.v; }};
+std::vector<PanelSpec> panels_for(sim::TrackedSignal tracked) {
+  const Value r_p = [](const sim::TraceRow& r) { return r.r_p; };
+  const Value r_v = [](const sim::TraceRow& r) { return r.r_v; };
+  const SeriesSpec v{"v", [](const sim::TraceRow& r) { return r.v; }};
   std::vector<PanelSpec> panels;
-  if (tracked == TrackedSignal::position) {
-    panels.push_back({"position (m)", "r_p", r_p, {{"p", [](const TraceRow& r) { return r.p; }}}});
+  if (tracked == sim::TrackedSignal::position) {
+    panels.push_back(
+        {"position (m)", "r_p", r_p, {{"p", [](const sim::TraceRow& r) { return r.p; }}}});
     panels.push_back({"velocity (m/s)", "", nullptr, {v}});
   } else {
     panels.push_back({"velocity (m/s)", "r_v", r_v, {v}});
@@ -158,13 +159,13 @@ std::vector<PanelSpec> panels_for(TrackedSignal tracked) {
       {"force (N)",
        "",
        nullptr,
-       {{"u", [](const TraceRow& r) { return r.u; }},
-        {"u_delayed+F_comp", [](const TraceRow& r) { return r.u_delayed + r.F_comp; }, 2}}});
+       {{"u", [](const sim::TraceRow& r) { return r.u; }},
+        {"u_delayed+F_comp", [](const sim::TraceRow& r) { return r.u_delayed + r.F_comp; }, 2}}});
   panels.push_back({"friction (N)",
                     "",
                     nullptr,
-                    {{"F", [](const TraceRow& r) { return r.F; }},
-                     {"F_hat", [](const TraceRow& r) { return r.F_hat; }, 2, true}}});
+                    {{"F", [](const sim::TraceRow& r) { return r.F; }},
+                     {"F_hat", [](const sim::TraceRow& r) { return r.F_hat; }, 2, true}}});
   return panels;
 }
 
@@ -246,8 +247,8 @@ PlotAxis PlotAxis::of_run(long ticks, double dt) {
   return spanning(0.0, static_cast<double>(ticks - 1) * dt);
 }
 
-PlotRecorder::PlotRecorder(std::string name, bool estimate, TrackedSignal tracked, PlotAxis axis,
-                           const PlotLayout& layout)
+PlotRecorder::PlotRecorder(std::string name, bool estimate, sim::TrackedSignal tracked,
+                           PlotAxis axis, const PlotLayout& layout)
     : name_(std::move(name)), estimate_(estimate), tracked_(tracked), axis_(axis) {
   const int width = layout.plot_width();
   for (const PanelSpec& panel : panels_for(tracked)) {
@@ -258,10 +259,11 @@ PlotRecorder::PlotRecorder(std::string name, bool estimate, TrackedSignal tracke
   }
 }
 
-void PlotRecorder::add(const TraceRow& row, double) {
-  static const std::vector<PanelSpec> position = panels_for(TrackedSignal::position);
-  static const std::vector<PanelSpec> velocity = panels_for(TrackedSignal::velocity);
-  const std::vector<PanelSpec>& panels = tracked_ == TrackedSignal::position ? position : velocity;
+void PlotRecorder::add(const sim::TraceRow& row, double) {
+  static const std::vector<PanelSpec> position = panels_for(sim::TrackedSignal::position);
+  static const std::vector<PanelSpec> velocity = panels_for(sim::TrackedSignal::velocity);
+  const std::vector<PanelSpec>& panels =
+      tracked_ == sim::TrackedSignal::position ? position : velocity;
   for (size_t i = 0; i < panels.size(); ++i) {
     size_t k = 0;
     for (const SeriesSpec& s : panels[i].series)
@@ -353,10 +355,10 @@ namespace {
 
 // each trace recorded on the span of all of them
 std::vector<PlotRecorder> record_traces(const std::vector<PlotCase>& cases,
-                                        const std::vector<const Trace*>& traces,
-                                        TrackedSignal tracked, const PlotLayout& layout) {
+                                        const std::vector<const sim::Trace*>& traces,
+                                        sim::TrackedSignal tracked, const PlotLayout& layout) {
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
-  for (const Trace* trace : traces) {
+  for (const sim::Trace* trace : traces) {
     t0 = std::min(t0, trace->rows.front().t);
     t1 = std::max(t1, trace->rows.back().t);
   }
@@ -364,7 +366,7 @@ std::vector<PlotRecorder> record_traces(const std::vector<PlotCase>& cases,
   std::vector<PlotRecorder> recorders;
   for (size_t c = 0; c < cases.size(); ++c) {
     recorders.emplace_back(cases[c].name, cases[c].estimate, tracked, axis, layout);
-    for (const TraceRow& row : traces[c]->rows) recorders.back().add(row, 0.0);
+    for (const sim::TraceRow& row : traces[c]->rows) recorders.back().add(row, 0.0);
   }
   return recorders;
 }
@@ -378,17 +380,19 @@ std::vector<const PlotRecorder*> pointers(const std::vector<PlotRecorder>& recor
 
 }  // namespace
 
-std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
-                        const std::string& title, TrackedSignal tracked, const PlotLayout& layout) {
+std::string plot_script(const std::vector<PlotCase>& cases,
+                        const std::vector<const sim::Trace*>& traces, const std::string& title,
+                        sim::TrackedSignal tracked, const PlotLayout& layout) {
   return recorded_plot_script(pointers(record_traces(cases, traces, tracked, layout)), title,
                               layout);
 }
 
-void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
-                const std::filesystem::path& png, const PlotLayout& layout) {
-  std::vector<Trace> read;  // traces read from their CSV, kept while the script is built
+void plot_cases(const std::vector<PlotCase>& cases, const std::string& title,
+                sim::TrackedSignal tracked, const std::filesystem::path& png,
+                const PlotLayout& layout) {
+  std::vector<sim::Trace> read;  // traces read from their CSV, kept while the script is built
   read.reserve(cases.size());
-  std::vector<const Trace*> traces;
+  std::vector<const sim::Trace*> traces;
   for (const PlotCase& c : cases) {
     if (!c.trace) read.push_back(read_trace_csv(c.trace_csv));
     traces.push_back(c.trace ? c.trace : &read.back());

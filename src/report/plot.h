@@ -28,10 +28,10 @@
 namespace sliderlab::report {
 
 struct PlotCase {
-  std::string name;                 // legend prefix ("" for a single run)
-  std::filesystem::path trace_csv;  // read when trace is null
-  bool estimate = false;            // an observer or fixed compensation ran: draw F_hat
-  const Trace* trace = nullptr;     // the run's trace in memory (not owned)
+  std::string name;                   // legend prefix ("" for a single run)
+  std::filesystem::path trace_csv;    // read when trace is null
+  bool estimate = false;              // an observer or fixed compensation ran: draw F_hat
+  const sim::Trace* trace = nullptr;  // the run's trace in memory (not owned)
 };
 
 bool plotting_available();  // gnuplot on PATH
@@ -72,17 +72,17 @@ struct PlotAxis {
 };
 
 // One case's curves, per panel, decimated as its rows arrive.
-class PlotRecorder : public TraceSink {
+class PlotRecorder : public sim::TraceSink {
  public:
   // name: legend prefix ("" for a single run); estimate: an observer or fixed
   // compensation ran, so F_hat is drawn
-  PlotRecorder(std::string name, bool estimate, TrackedSignal tracked, PlotAxis axis,
+  PlotRecorder(std::string name, bool estimate, sim::TrackedSignal tracked, PlotAxis axis,
                const PlotLayout& layout = {});
-  void add(const TraceRow& row, double breakaway) override;
+  void add(const sim::TraceRow& row, double breakaway) override;
 
   const std::string& name() const { return name_; }
   bool estimate() const { return estimate_; }
-  TrackedSignal tracked() const { return tracked_; }
+  sim::TrackedSignal tracked() const { return tracked_; }
   const PlotAxis& axis() const { return axis_; }
   // panel's drawn series, in order, and its reference (empty when it has none)
   const std::vector<ColumnBuilder>& series(size_t panel) const { return series_[panel]; }
@@ -91,7 +91,7 @@ class PlotRecorder : public TraceSink {
  private:
   std::string name_;
   bool estimate_;
-  TrackedSignal tracked_;
+  sim::TrackedSignal tracked_;
   PlotAxis axis_;
   std::vector<std::vector<ColumnBuilder>> series_;  // per panel
   std::vector<ColumnBuilder> references_;           // per panel (unused without a reference)
@@ -107,13 +107,14 @@ void plot_recorded(const std::vector<const PlotRecorder*>& cases, const std::str
 
 // The same for traces, one per case, on the span of all of them (recorded and drawn as
 // above). Every trace holds at least one row.
-std::string plot_script(const std::vector<PlotCase>& cases, const std::vector<const Trace*>& traces,
-                        const std::string& title, TrackedSignal tracked,
-                        const PlotLayout& layout = {});
+std::string plot_script(const std::vector<PlotCase>& cases,
+                        const std::vector<const sim::Trace*>& traces, const std::string& title,
+                        sim::TrackedSignal tracked, const PlotLayout& layout = {});
 
 // Writes png atomically; reads a case's trace_csv when it has no trace in memory.
 // Throws std::runtime_error when a trace cannot be read or gnuplot fails.
-void plot_cases(const std::vector<PlotCase>& cases, const std::string& title, TrackedSignal tracked,
-                const std::filesystem::path& png, const PlotLayout& layout = {});
+void plot_cases(const std::vector<PlotCase>& cases, const std::string& title,
+                sim::TrackedSignal tracked, const std::filesystem::path& png,
+                const PlotLayout& layout = {});
 
 }  // namespace sliderlab::report

@@ -14,17 +14,18 @@
 namespace sliderlab::report {
 namespace {
 
-std::array<double TraceRow::*, kTraceColumns.size()> row_fields() {
-  return {&TraceRow::t,     &TraceRow::r_p,   &TraceRow::r_v,   &TraceRow::v_ref,
-          &TraceRow::p,     &TraceRow::v,     &TraceRow::u,     &TraceRow::u_delayed,
-          &TraceRow::F,     &TraceRow::F_hat, &TraceRow::a_hat, &TraceRow::d,
-          &TraceRow::F_comp};
+std::array<double sim::TraceRow::*, sim::kTraceColumns.size()> row_fields() {
+  return {&sim::TraceRow::t,     &sim::TraceRow::r_p,       &sim::TraceRow::r_v,
+          &sim::TraceRow::v_ref, &sim::TraceRow::p,         &sim::TraceRow::v,
+          &sim::TraceRow::u,     &sim::TraceRow::u_delayed, &sim::TraceRow::F,
+          &sim::TraceRow::F_hat, &sim::TraceRow::a_hat,     &sim::TraceRow::d,
+          &sim::TraceRow::F_comp};
 }
 
-std::array<double TraceRow::*, kTraceExtraColumns.size()> extra_fields() {
-  return {&TraceRow::limiter_in, &TraceRow::limiter_out, &TraceRow::p_meas,
-          &TraceRow::v_meas,     &TraceRow::p_motor,     &TraceRow::p_load,
-          &TraceRow::F_motor,    &TraceRow::F_load,      &TraceRow::x_anchor};
+std::array<double sim::TraceRow::*, sim::kTraceExtraColumns.size()> extra_fields() {
+  return {&sim::TraceRow::limiter_in, &sim::TraceRow::limiter_out, &sim::TraceRow::p_meas,
+          &sim::TraceRow::v_meas,     &sim::TraceRow::p_motor,     &sim::TraceRow::p_load,
+          &sim::TraceRow::F_motor,    &sim::TraceRow::F_load,      &sim::TraceRow::x_anchor};
 }
 
 std::vector<std::string_view> split(std::string_view line) {
@@ -41,26 +42,26 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
-std::string trace_header(TraceExtras extras) {
+std::string trace_header(sim::TraceExtras extras) {
   std::string header;
-  for (size_t i = 0; i < kTraceColumns.size(); ++i) {
+  for (size_t i = 0; i < sim::kTraceColumns.size(); ++i) {
     if (i) header += ',';
-    header += kTraceColumns[i];
+    header += sim::kTraceColumns[i];
   }
-  for (size_t i = 0; i < kTraceExtraColumns.size(); ++i)
-    if (extras & kTraceExtraGroup[i]) (header += ',') += kTraceExtraColumns[i];
+  for (size_t i = 0; i < sim::kTraceExtraColumns.size(); ++i)
+    if (extras & sim::kTraceExtraGroup[i]) (header += ',') += sim::kTraceExtraColumns[i];
   header += '\n';
   return header;
 }
 
-TraceWriter::TraceWriter(const std::filesystem::path& path, long every, TraceExtras extras)
+TraceWriter::TraceWriter(const std::filesystem::path& path, long every, sim::TraceExtras extras)
     : file_(path), every_(every), chunk_(kTraceChunkBytes + kTraceRowMaxBytes), formatter_(extras) {
   if (every < 1)
     throw std::invalid_argument(path.string() + ": a trace keeps every N-th row for N >= 1");
   file_.stream() << trace_header(extras);
 }
 
-void TraceWriter::add(const TraceRow& row, double) {
+void TraceWriter::add(const sim::TraceRow& row, double) {
   last_held_ = rows_ % every_ != 0;
   if (last_held_)
     last_ = row;
@@ -71,7 +72,7 @@ void TraceWriter::add(const TraceRow& row, double) {
 
 // rows go out in chunks of a buffer that is reused, not one string the size of the file
 // (growing it costs more in copies and page faults than the formatting)
-void TraceWriter::append_row(const TraceRow& row) {
+void TraceWriter::append_row(const sim::TraceRow& row) {
   used_ = static_cast<size_t>(formatter_.append(chunk_.data() + used_, row) - chunk_.data());
   if (used_ >= kTraceChunkBytes) flush_chunk();
 }
@@ -88,9 +89,9 @@ void TraceWriter::commit() {
   file_.commit();
 }
 
-void write_trace_csv(const Trace& trace, const std::filesystem::path& path) {
+void write_trace_csv(const sim::Trace& trace, const std::filesystem::path& path) {
   TraceWriter writer(path, 1, trace.extras);
-  for (const TraceRow& row : trace.rows) writer.add(row, 0.0);
+  for (const sim::TraceRow& row : trace.rows) writer.add(row, 0.0);
   writer.commit();
 }
 
@@ -108,7 +109,7 @@ char* TraceRowFormatter::append_cell(char* out, double value, Cell& last) {
   return end;
 }
 
-char* TraceRowFormatter::append(char* out, const TraceRow& row) {
+char* TraceRowFormatter::append(char* out, const sim::TraceRow& row) {
   const auto fields = row_fields();
   for (size_t i = 0; i < fields.size(); ++i) {
     if (i) *out++ = ',';
@@ -117,7 +118,7 @@ char* TraceRowFormatter::append(char* out, const TraceRow& row) {
   if (extras_) {
     const auto extra = extra_fields();
     for (size_t i = 0; i < extra.size(); ++i) {
-      if (!(extras_ & kTraceExtraGroup[i])) continue;
+      if (!(extras_ & sim::kTraceExtraGroup[i])) continue;
       *out++ = ',';
       out = append_cell(out, row.*extra[i], last_[fields.size() + i]);
     }
@@ -126,7 +127,7 @@ char* TraceRowFormatter::append(char* out, const TraceRow& row) {
   return out;
 }
 
-Trace read_trace_csv(const std::filesystem::path& path) {
+sim::Trace read_trace_csv(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open trace");
   const auto fail = [&](size_t line, const std::string& what) {
@@ -149,27 +150,27 @@ Trace read_trace_csv(const std::filesystem::path& path) {
   // every base column: a trace without one would replay as if that signal were zero
   struct Column {
     std::string_view name;
-    double TraceRow::*field;
+    double sim::TraceRow::*field;
     int cell;
   };
   std::vector<Column> columns;
-  for (size_t i = 0; i < kTraceColumns.size(); ++i) {
-    columns.push_back({kTraceColumns[i], fields[i], find(kTraceColumns[i])});
+  for (size_t i = 0; i < sim::kTraceColumns.size(); ++i) {
+    columns.push_back({sim::kTraceColumns[i], fields[i], find(sim::kTraceColumns[i])});
     if (columns.back().cell < 0)
-      throw fail(1, "missing column '" + std::string(kTraceColumns[i]) + "'");
+      throw fail(1, "missing column '" + std::string(sim::kTraceColumns[i]) + "'");
   }
-  Trace trace;
+  sim::Trace trace;
   // an optional group only whole
   const auto extra = extra_fields();
-  for (const TraceExtras group : kTraceGroups) {
+  for (const sim::TraceExtras group : sim::kTraceGroups) {
     bool whole = true;
     for (size_t i = 0; i < extra.size(); ++i)
-      if (kTraceExtraGroup[i] == group) whole = whole && find(kTraceExtraColumns[i]) >= 0;
+      if (sim::kTraceExtraGroup[i] == group) whole = whole && find(sim::kTraceExtraColumns[i]) >= 0;
     if (!whole) continue;
     trace.extras |= group;
     for (size_t i = 0; i < extra.size(); ++i)
-      if (kTraceExtraGroup[i] == group)
-        columns.push_back({kTraceExtraColumns[i], extra[i], find(kTraceExtraColumns[i])});
+      if (sim::kTraceExtraGroup[i] == group)
+        columns.push_back({sim::kTraceExtraColumns[i], extra[i], find(sim::kTraceExtraColumns[i])});
   }
   size_t line_number = 1;
   while (std::getline(in, line)) {
@@ -180,7 +181,7 @@ Trace read_trace_csv(const std::filesystem::path& path) {
     if (cells.size() != header.size())
       throw fail(line_number, "expected " + std::to_string(header.size()) + " cells, found " +
                                   std::to_string(cells.size()));
-    TraceRow row;
+    sim::TraceRow row;
     for (const Column& column : columns) {
       const std::string_view cell = cells[static_cast<size_t>(column.cell)];
       double value = 0;

@@ -1,26 +1,26 @@
 #include "scenario/measure.h"
 
 #include "scenario/build.h"
-#include "sim/measured_run.h"
+#include "scenario/measured_run.h"
 
 namespace sliderlab::scenario {
 
-Measurement measure(const Scenario& s, report::TraceSink* rows) {
+Measurement measure(const Scenario& s, sim::TraceSink* rows) {
   const auto build = [&s] { return build_simulation(s); };
   Measurement measured;
   if (s.benchmark.kind == sim::BenchmarkKind::none) {
-    measured.metrics = sim::simulate_measured(build, tracked_signal(s), s.delay, rows);
+    measured.metrics = simulate_measured(build, tracked_signal(s), s.delay, rows);
     return measured;
   }
   sim::BenchmarkWatch watch(s.benchmark, s.spring_with_anchor(), s.dt);
-  report::TraceSinks sinks({rows, &watch});
-  measured.metrics = sim::simulate_measured(build, tracked_signal(s), s.delay, &sinks);
+  sim::TraceSinks sinks({rows, &watch});
+  measured.metrics = simulate_measured(build, tracked_signal(s), s.delay, &sinks);
   measured.benchmark = watch.quantities();
   return measured;
 }
 
-report::TrackedSignal tracked_signal(const Scenario& s) {
-  return s.position_mode() ? report::TrackedSignal::position : report::TrackedSignal::velocity;
+sim::TrackedSignal tracked_signal(const Scenario& s) {
+  return s.position_mode() ? sim::TrackedSignal::position : sim::TrackedSignal::velocity;
 }
 
 }  // namespace sliderlab::scenario

@@ -24,9 +24,9 @@ struct Measurement {
 };
 
 // Throws util::Interrupted when interrupted (the sink then holds a partial run).
-Measurement measure(const Scenario& scenario, report::TraceSink* rows = nullptr);
+Measurement measure(const Scenario& scenario, sim::TraceSink* rows = nullptr);
 
 // The signal the scenario's loop tracks: position in position mode, else velocity.
-report::TrackedSignal tracked_signal(const Scenario& scenario);
+sim::TrackedSignal tracked_signal(const Scenario& scenario);
 
 }  // namespace sliderlab::scenario

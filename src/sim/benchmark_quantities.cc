@@ -27,7 +27,7 @@ BenchmarkWatch::BenchmarkWatch(const BenchmarkSpec& spec, const SpringSpec& spri
   q_.kind = spec.kind;
 }
 
-void BenchmarkWatch::add(const report::TraceRow& row, double breakaway) {
+void BenchmarkWatch::add(const sim::TraceRow& row, double breakaway) {
   if (first_) {
     p0_ = p_low_ = p_high_ = row.p;
     f_low_ = f_high_ = row.F;

@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "report/trace.h"
 #include "sim/spring.h"
+#include "sim/trace.h"
 #include "util/enum_codec.h"
 
 namespace sliderlab::sim {
@@ -66,11 +66,11 @@ struct BenchmarkQuantities {
   double friction_work = 0;                    // J
 };
 
-class BenchmarkWatch final : public report::TraceSink {
+class BenchmarkWatch final : public sim::TraceSink {
  public:
   // spring: the rig's; dt: the tick, s
   BenchmarkWatch(const BenchmarkSpec& spec, const SpringSpec& spring, double dt);
-  void add(const report::TraceRow& row, double breakaway) override;
+  void add(const sim::TraceRow& row, double breakaway) override;
   const BenchmarkQuantities& quantities() const { return q_; }
 
  private:

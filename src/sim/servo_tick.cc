@@ -10,7 +10,7 @@
 
 namespace sliderlab::sim {
 
-void Simulation::control(report::TraceRow& row) {
+void Simulation::control(sim::TraceRow& row) {
   const bool delayed = setup_.observer_input == ObserverInput::delayed;
   const double observer_input = delayed ? last_u_delayed_ : last_u_;
   if (tick_ > 0) {

@@ -32,23 +32,23 @@ long Simulation::planned_ticks(double duration, double dt) {
   return std::lround(duration / dt);
 }
 
-report::TraceExtras Simulation::trace_extras(const SimulationSetup& setup) {
-  return (setup.actuator.enabled() ? report::kTraceLimiter : 0u) |
-         (setup.sensor.enabled() ? report::kTraceSensor : 0u) |
-         (setup.rig.two_mass.active() ? report::kTraceLoad : 0u) |
-         (setup.rig.spring.active() ? report::kTraceAnchor : 0u);
+sim::TraceExtras Simulation::trace_extras(const SimulationSetup& setup) {
+  return (setup.actuator.enabled() ? sim::kTraceLimiter : 0u) |
+         (setup.sensor.enabled() ? sim::kTraceSensor : 0u) |
+         (setup.rig.two_mass.active() ? sim::kTraceLoad : 0u) |
+         (setup.rig.spring.active() ? sim::kTraceAnchor : 0u);
 }
 
-double Simulation::final_reference(report::TrackedSignal tracked) const {
+double Simulation::final_reference(sim::TrackedSignal tracked) const {
   const double t = static_cast<double>(ticks_total_ - 1) * setup_.rig.dt;
-  return tracked == report::TrackedSignal::position ? setup_.position_reference(t)
-                                                    : setup_.velocity_reference(t);
+  return tracked == sim::TrackedSignal::position ? setup_.position_reference(t)
+                                                 : setup_.velocity_reference(t);
 }
 
-bool Simulation::tick(report::TraceSink& sink) {
+bool Simulation::tick(sim::TraceSink& sink) {
   const double dt = setup_.rig.dt;
   const double t = static_cast<double>(tick_) * dt;
-  report::TraceRow row;
+  sim::TraceRow row;
   row.t = t;
   row.p = rig_->position();
   row.v = rig_->velocity();
@@ -104,31 +104,15 @@ bool Simulation::tick(report::TraceSink& sink) {
   return false;
 }
 
-report::Metrics metrics_of(const RunResult& run, report::TrackedSignal tracked,
-                           double reference_delay) {
-  const auto& rows = run.trace.rows;
-  report::MetricsPlan plan{tracked, reference_delay, static_cast<long>(rows.size())};
-  if (!rows.empty())
-    plan.final_reference =
-        tracked == report::TrackedSignal::position ? rows.back().r_p : rows.back().r_v;
-  report::MetricsAccumulator accumulator(plan);
-  accumulator.use_stall(run.stall);
-  for (const report::TraceRow& row : rows) accumulator.add(row, 0.0);
-  report::Metrics m = *accumulator.finish();
-  m.diverged = run.diverged;
-  m.divergence = run.divergence;
-  return m;
-}
-
 namespace {
 
-// keeps every row and watches the break-away
-class Collector : public report::TraceSink {
+// keeps every row and its break-away
+class Collector : public sim::TraceSink {
  public:
   explicit Collector(RunResult& result) : result_(result) {}
-  void add(const report::TraceRow& row, double breakaway) override {
+  void add(const sim::TraceRow& row, double breakaway) override {
     result_.trace.rows.push_back(row);
-    result_.stall.add(row, breakaway);
+    result_.breakaway.push_back(breakaway);
   }
 
  private:
@@ -140,6 +124,7 @@ class Collector : public report::TraceSink {
 RunResult Simulation::run() && {
   RunResult result;
   result.trace.rows.reserve(static_cast<size_t>(ticks_total_) + 1);
+  result.breakaway.reserve(static_cast<size_t>(ticks_total_) + 1);
   result.trace.extras = trace_extras(setup_);
   Collector collector(result);
   RunEnd end = std::move(*this).run(collector);
@@ -148,7 +133,7 @@ RunResult Simulation::run() && {
   return result;
 }
 
-RunEnd Simulation::run(report::TraceSink& sink) && {
+RunEnd Simulation::run(sim::TraceSink& sink) && {
   RunEnd end;
   while (tick_ < ticks_total_) {
     util::throw_if_interrupted();

@@ -6,8 +6,8 @@
 // actuator); the disturbance d(t_k) acts undelayed; the rig ticks with friction from
 // its hook. Plant: M v' = u(t-Td) + F_hat(t-Td) - F(v) + d(t).
 //
-// Each tick's row goes to a report::TraceSink with the friction's break-away at its t
-// (trace writer, metrics, plot columns: see sim/measured_run.h), so a run holds no more
+// Each tick's row goes to a sim::TraceSink with the friction's break-away at its t
+// (trace writer, metrics, plot columns: see scenario/measured_run.h), so a run holds no more
 // than its state whatever its length; run() without a sink collects the rows in memory.
 #pragma once
 
@@ -20,13 +20,12 @@
 #include "control/cascade.h"
 #include "control/delay_line.h"
 #include "control/friction_estimator.h"
-#include "report/metrics.h"
-#include "report/trace.h"
 #include "sim/actuator_limits.h"
 #include "sim/rig.h"
 #include "sim/sensor.h"
 #include "sim/signal.h"
 #include "sim/spring.h"
+#include "sim/trace.h"
 #include "util/enum_codec.h"
 
 namespace sliderlab::sim {
@@ -79,17 +78,14 @@ struct RunEnd {
   long rows = 0;           // rows given to the sink
 };
 
-// A run held in memory (tests, small tools): every row, and the stall verdict's running part.
+// A run held in memory (tests, small tools): every row with the rig friction's break-away
+// force at its t.
 struct RunResult {
-  report::Trace trace;
+  sim::Trace trace;
+  std::vector<double> breakaway;  // N, one per row
   bool diverged = false;
-  std::string divergence;    // what left its bound, and when
-  report::StallWatch stall;  // from the rig friction's break-away at each row's t
+  std::string divergence;  // what left its bound, and when
 };
-
-// The run's tracking metrics, with its divergence; reference_delay is the plant's Td.
-report::Metrics metrics_of(const RunResult& run, report::TrackedSignal tracked,
-                           double reference_delay);
 
 class Simulation {
  public:
@@ -98,17 +94,17 @@ class Simulation {
   // `Simulation(setup).run()`), so no run can start from a finished state.
   RunResult run() &&;
   // The same run, each row handed to sink as it is made.
-  RunEnd run(report::TraceSink& sink) &&;
+  RunEnd run(sim::TraceSink& sink) &&;
   // one tick; returns false once diverged (the row of the failing tick is recorded)
-  bool tick(report::TraceSink& sink);
+  bool tick(sim::TraceSink& sink);
   long ticks_total() const { return ticks_total_; }
   double dt() const { return setup_.rig.dt; }  // s
   // the tracked reference at the last planned row's t (what a full run's last row holds)
-  double final_reference(report::TrackedSignal tracked) const;
+  double final_reference(sim::TrackedSignal tracked) const;
   // rows of a run of duration s at step dt s
   static long planned_ticks(double duration, double dt);
   // the trace's optional column groups the setup's servo parts add (none by default)
-  static report::TraceExtras trace_extras(const SimulationSetup& setup);
+  static sim::TraceExtras trace_extras(const SimulationSetup& setup);
 
  private:
   SimulationSetup setup_;
@@ -129,7 +125,7 @@ class Simulation {
   };
   // the controller's part of the tick: at a sample measure, observe, command, limit; the
   // held values otherwise
-  void control(report::TraceRow& row);
+  void control(sim::TraceRow& row);
   std::optional<ActuatorLimiter> limiter_;
   std::optional<Sensor> sensor_;
   std::optional<Spring> anchor_;  // the anchor spring's, for the trace's x_anchor

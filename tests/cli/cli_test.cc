@@ -26,7 +26,7 @@ TEST_F(Cli, RunWritesTraceMetricsAndScenarioRecord) {
   const Result r = sliderlab("run " + kScenario + " --out '" + out.string() + "' --no-plot");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("IAE"), std::string::npos);
-  const report::Trace trace = report::read_trace_csv(out / "trace.csv");
+  const sim::Trace trace = report::read_trace_csv(out / "trace.csv");
   EXPECT_EQ(trace.rows.size(), 20000u);
   EXPECT_NE(slurp(out / "metrics.json").find("\"diverged\": false"), std::string::npos);
   EXPECT_NE(slurp(out / "scenario.ini").find("mass = 5"), std::string::npos);
@@ -109,7 +109,7 @@ TEST_F(Cli, DivergingRunKeepsItsTraceAndExitsThree) {
                              "' --controller.model_delay=0 --velocity_loop.K=10");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("DIVERGED"), std::string::npos);
-  const report::Trace trace = report::read_trace_csv(out / "trace.csv");
+  const sim::Trace trace = report::read_trace_csv(out / "trace.csv");
   EXPECT_LT(trace.rows.size(), 20000u);
   EXPECT_GT(trace.rows.size(), 1000u);
   EXPECT_NE(slurp(out / "metrics.json").find("\"diverged\": true"), std::string::npos);

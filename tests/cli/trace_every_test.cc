@@ -28,8 +28,8 @@ TEST_F(TraceEvery, KeepsEveryNthRowAndTheLastWithTheMetricsOfEveryTick) {
       "run " + kScenario + " --quiet --no-plot --trace-every 7 --out '" + every.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(every / "metrics.json"), slurp(full / "metrics.json"));
-  const report::Trace all = report::read_trace_csv(full / "trace.csv");
-  const report::Trace kept = report::read_trace_csv(every / "trace.csv");
+  const sim::Trace all = report::read_trace_csv(full / "trace.csv");
+  const sim::Trace kept = report::read_trace_csv(every / "trace.csv");
   ASSERT_EQ(all.rows.size(), 20000u);  // 20 s at 1 ms
   // rows 0, 7, ..., 19999 - 19999 % 7 = 19992, then the last, 19999
   ASSERT_EQ(kept.rows.size(), 19992u / 7 + 1 + 1);

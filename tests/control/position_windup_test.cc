@@ -25,7 +25,7 @@ constexpr std::size_t kDelayTicks = 200;    // 0.2 s at 1 ms
 // the semi-implicit Euler stop differs from v^2/(2a) by about v dt
 constexpr double kKinematicTolerance = 2e-3;  // m
 
-std::vector<report::TraceRow> step_rows(const std::vector<std::string>& limits) {
+std::vector<sim::TraceRow> step_rows(const std::vector<std::string>& limits) {
   std::vector<std::string> flags{"--friction.model=none", "--observer.enabled=false",
                                  "--position_reference.shape=step", "--scenario.duration=30"};
   flags.insert(flags.end(), limits.begin(), limits.end());
@@ -34,7 +34,7 @@ std::vector<report::TraceRow> step_rows(const std::vector<std::string>& limits) 
   return result.trace.rows;
 }
 
-double overshoot(const std::vector<report::TraceRow>& rows) {
+double overshoot(const std::vector<sim::TraceRow>& rows) {
   double peak = 0;
   for (const auto& row : rows) peak = std::max(peak, row.p);
   return peak - 1.0;
@@ -51,7 +51,7 @@ TEST(PositionWindup, ConditionedBrakingHoldsTheLimitToTheStop) {
   ASSERT_NE(first_brake, rows.end());
   const auto reaches_body = static_cast<std::size_t>(first_brake - rows.begin()) + kDelayTicks;
   ASSERT_LT(reaches_body, rows.size());
-  const report::TraceRow& start = rows[reaches_body];
+  const sim::TraceRow& start = rows[reaches_body];
   ASSERT_GT(start.v, 0.0);
   std::size_t stop = reaches_body;
   for (; stop < rows.size() && rows[stop].v > 0; ++stop)

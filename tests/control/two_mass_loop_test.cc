@@ -111,7 +111,7 @@ TEST(TwoMassLoop, AStiffCouplingIsTheRigidBody) {
 // the velocity over [from, from + 2) s
 std::vector<double> window(const sim::RunResult& run, double from) {
   std::vector<double> v;
-  for (const report::TraceRow& row : run.trace.rows)
+  for (const sim::TraceRow& row : run.trace.rows)
     if (row.t >= from && row.t < from + 2) v.push_back(row.v);
   return v;
 }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "friction/curve.h"
-#include "tests/friction/friction_test_util.h"
+#include "friction/friction_test_util.h"
 
 namespace sliderlab::friction {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/friction/friction_test_util.h"
+#include "friction/friction_test_util.h"
 
 namespace sliderlab::friction {
 namespace {

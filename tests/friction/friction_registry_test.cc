@@ -10,8 +10,8 @@
 #include <string>
 
 #include "friction/curve.h"
+#include "friction/friction_test_util.h"
 #include "friction/registry.h"
-#include "tests/friction/friction_test_util.h"
 
 namespace sliderlab::friction {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "friction/curve.h"
-#include "tests/friction/friction_test_util.h"
+#include "friction/friction_test_util.h"
 
 namespace sliderlab::friction {
 namespace {

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fclose(file);
   }
   try {
-    const sliderlab::report::Trace trace = sliderlab::report::read_trace_csv(input_path());
+    const sliderlab::sim::Trace trace = sliderlab::report::read_trace_csv(input_path());
     if (trace.rows.empty()) __builtin_trap();
     for (std::size_t k = 1; k < trace.rows.size(); ++k)
       if (!(trace.rows[k].t > trace.rows[k - 1].t)) __builtin_trap();

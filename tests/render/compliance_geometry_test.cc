@@ -25,16 +25,16 @@ double length(const ComplianceScene::Spring& s) {
 TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   const Props p = props();
   const double w = p.slider_width;
-  report::TraceRow row;
+  sim::TraceRow row;
   row.p_motor = 0.3;
   row.p_load = 0.3;
   // a trace that never closes the gap keeps the bare link of two widths
-  report::Trace trace;
-  trace.extras = report::kTraceLoad;
+  sim::Trace trace;
+  trace.extras = sim::kTraceLoad;
   trace.rows = {row};
   const double link = compliance_link(p, trace);
   EXPECT_NEAR(link, 2 * w, 1e-12);
-  const ComplianceScene rest = compliance_scene(p, row, report::kTraceLoad, row.p_motor, link);
+  const ComplianceScene rest = compliance_scene(p, row, sim::kTraceLoad, row.p_motor, link);
   ASSERT_TRUE(rest.load);
   EXPECT_FALSE(rest.anchor);
   ASSERT_EQ(rest.springs.size(), 1u);
@@ -43,34 +43,34 @@ TEST(ComplianceGeometry, LoadSpringJoinsTheFacesAndStretchesByTheDeflection) {
   EXPECT_NEAR(rest.springs[0].x1, rest.load->lo.x, 1e-12);  // the load's left face
   EXPECT_NEAR(length(rest.springs[0]), link - w, 1e-12);    // rest length
   row.p_load = 0.3 + 0.004;  // the load 4 mm ahead: the coupling stretched by 4 mm
-  const ComplianceScene pulled = compliance_scene(p, row, report::kTraceLoad, row.p_motor, link);
+  const ComplianceScene pulled = compliance_scene(p, row, sim::kTraceLoad, row.p_motor, link);
   EXPECT_NEAR(length(pulled.springs[0]) - length(rest.springs[0]), 0.004, 1e-12);
 }
 
 TEST(ComplianceGeometry, AnchorSpringIsRelaxedWhereTheTraceSaysAndPullsTheOuterBody) {
   const Props p = props();
   const double w = p.slider_width, link = 2 * w;
-  report::TraceRow row;
+  sim::TraceRow row;
   row.p = 0.2;
   row.x_anchor = 0.2;
-  const ComplianceScene one = compliance_scene(p, row, report::kTraceAnchor, row.p, link);
+  const ComplianceScene one = compliance_scene(p, row, sim::kTraceAnchor, row.p, link);
   ASSERT_TRUE(one.anchor);
   ASSERT_EQ(one.springs.size(), 1u);
   EXPECT_NEAR(one.springs[0].x0, 0.2 + 0.5 * w, 1e-12);
   EXPECT_NEAR(one.springs[0].x1, one.anchor->lo.x, 1e-12);
   const double rest = length(one.springs[0]);
   row.x_anchor = 0.5;  // the anchor 0.3 m ahead
-  EXPECT_NEAR(length(compliance_scene(p, row, report::kTraceAnchor, row.p, link).springs[0]) - rest,
+  EXPECT_NEAR(length(compliance_scene(p, row, sim::kTraceAnchor, row.p, link).springs[0]) - rest,
               0.3, 1e-12);
   // on a two-mass rig the anchor spring starts at the load's right face
   row.p_motor = 0.2;
   row.p_load = 0.25;
   const ComplianceScene both =
-      compliance_scene(p, row, report::kTraceLoad | report::kTraceAnchor, row.p_motor, link);
+      compliance_scene(p, row, sim::kTraceLoad | sim::kTraceAnchor, row.p_motor, link);
   ASSERT_EQ(both.springs.size(), 2u);
   EXPECT_NEAR(both.springs[1].x0, both.load->hi.x, 1e-12);
   EXPECT_NEAR(both.springs[1].x1, both.anchor->lo.x, 1e-12);
-  EXPECT_NEAR(compliance_extent(p, row, report::kTraceLoad | report::kTraceAnchor, 0.2, link),
+  EXPECT_NEAR(compliance_extent(p, row, sim::kTraceLoad | sim::kTraceAnchor, 0.2, link),
               both.anchor->hi.x, 1e-12);
   EXPECT_FALSE(compliance_scene(p, row, 0, 0.2, link).load);
 }
@@ -81,10 +81,10 @@ TEST(ComplianceGeometry, AnchorSpringIsRelaxedWhereTheTraceSaysAndPullsTheOuterB
 TEST(ComplianceGeometry, BodiesNeverRunIntoEachOtherHoweverFarTheSpringsDeflect) {
   const Props p = props();
   const double w = p.slider_width;
-  report::Trace trace;
-  trace.extras = report::kTraceLoad | report::kTraceAnchor;
+  sim::Trace trace;
+  trace.extras = sim::kTraceLoad | sim::kTraceAnchor;
   for (int i = 0; i <= 100; ++i) {
-    report::TraceRow row;
+    sim::TraceRow row;
     row.p_motor = 0.01 * i;
     row.p_load = row.p_motor - 3 * w * std::sin(0.1 * i);  // up to 3 widths behind or ahead
     row.x_anchor = row.p_load - 2 * w * std::cos(0.1 * i);
@@ -92,7 +92,7 @@ TEST(ComplianceGeometry, BodiesNeverRunIntoEachOtherHoweverFarTheSpringsDeflect)
   }
   const double link = compliance_link(p, trace);
   EXPECT_NEAR(link, 2 * w + 3 * w, 0.01 * w);  // the largest closing is the load's, 3 widths
-  for (const report::TraceRow& row : trace.rows) {
+  for (const sim::TraceRow& row : trace.rows) {
     const ComplianceScene scene = compliance_scene(p, row, trace.extras, row.p_motor, link);
     ASSERT_TRUE(scene.load && scene.anchor);
     EXPECT_GE(scene.load->lo.x, row.p_motor + 0.5 * w + w - 1e-12) << row.p_load;
@@ -126,14 +126,14 @@ TEST(ComplianceGeometry, RunsWriteThePositionsTheScenesAreDrawnFrom) {
   // the stick-slip benchmark's anchor: a ramp at 0.1 m/s from 0, rest length 0
   const auto spring = testing::run_file("scenarios/benchmarks/lugre_stick_slip.ini",
                                         {"--scenario.duration=0.5", "--scenario.dt=1e-3"});
-  EXPECT_EQ(spring.trace.extras, report::kTraceAnchor);
+  EXPECT_EQ(spring.trace.extras, sim::kTraceAnchor);
   for (const auto& row : spring.trace.rows) ASSERT_NEAR(row.x_anchor, 0.1 * row.t, 1e-12);
   // a two-mass rig: p is the encoder's side, the motor here; the load moves after it
   const auto two =
       testing::run_file("scenarios/thesis/4_1_step.ini",
                         {"--scenario.rig=" + testing::kSourceDir + "/models/two_mass_rig.ini",
                          "--scenario.duration=2"});
-  EXPECT_EQ(two.trace.extras, report::kTraceLoad);
+  EXPECT_EQ(two.trace.extras, sim::kTraceLoad);
   for (const auto& row : two.trace.rows) ASSERT_EQ(row.p, row.p_motor);
   EXPECT_GT(two.trace.rows.back().p_load, 0.01);
   EXPECT_NE(two.trace.rows.back().p_load, two.trace.rows.back().p_motor);

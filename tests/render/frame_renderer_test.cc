@@ -83,7 +83,7 @@ TEST_F(FrameRendererTest, SliderStandsWhereTheProjectionPutsItsPosition) {
   for (const double t : {0.3, 1.0, 1.7}) {
     shared_->render(t, image);
     for (int lane = 0; lane < 3; ++lane) {
-      const report::TraceRow now = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t);
+      const sim::TraceRow now = sample_at((*lanes_)[static_cast<size_t>(lane)].trace, t);
       ASSERT_GT(std::abs(now.p - now.r_p), 2 * layout.props().slider_width)
           << "the ghost would cover the slider";
       const ImagePoint centre = layout.project(lane, layout.slider_front_center(now.p));
@@ -207,7 +207,7 @@ TEST_F(FrameRendererTest, LanesDifferWhereTracesDiffer) {
 }
 
 TEST(FrameRenderer, LanesWithEqualTracesLookEqual) {
-  const report::Trace same = ramp_trace(0.1, 0.2, 0.7, 0, 6, 3);
+  const sim::Trace same = ramp_trace(0.1, 0.2, 0.7, 0, 6, 3);
   const std::vector<Lane> lanes = {
       {"case", ramp_trace(0.5, -0.2, 0.1, 0, 6, 5)}, {"case", same}, {"case", same}};
   FrameRenderer renderer(lanes, small_frames());

@@ -44,7 +44,7 @@ TEST_F(FrameSceneTest, LanesComeInTheOrderGivenWithTheirSample) {
   ASSERT_EQ(scene.lanes.size(), lanes_->size());
   for (size_t i = 0; i < lanes_->size(); ++i) {
     EXPECT_EQ(scene.lanes[i].label, (*lanes_)[i].label);
-    const report::TraceRow expected = sample_at((*lanes_)[i].trace, 1.23);
+    const sim::TraceRow expected = sample_at((*lanes_)[i].trace, 1.23);
     EXPECT_EQ(scene.lanes[i].now.p, expected.p) << i;
     EXPECT_EQ(scene.lanes[i].now.r_p, expected.r_p) << i;
   }
@@ -88,7 +88,7 @@ TEST_F(FrameSceneTest, ArrowLengthsAreForceTimesOneSharedScale) {
   const FrameScene scene = shared_->build(1.0);
   for (size_t i = 0; i < scene.lanes.size(); ++i) {
     const LaneScene& lane = scene.lanes[i];
-    const report::TraceRow& row = (*lanes_)[i].trace.rows.front();
+    const sim::TraceRow& row = (*lanes_)[i].trace.rows.front();
     EXPECT_NEAR(lane.command.length, longest, kRounding * longest) << i;
     // friction opposes motion: the arrows point along -F and -F_hat
     EXPECT_NEAR(lane.friction.length, -row.F / 10 * longest, kRounding * longest) << i;
@@ -101,8 +101,8 @@ TEST_F(FrameSceneTest, ArrowLengthsAreForceTimesOneSharedScale) {
 }
 
 TEST(FrameScene, CommandIsUWhenTheTraceHasNoDelayedCommand) {
-  report::Trace trace = ramp_trace(0, 0.1, 0.5, 0, 2, 1);
-  for (report::TraceRow& row : trace.rows) row.u_delayed = 0;
+  sim::Trace trace = ramp_trace(0, 0.1, 0.5, 0, 2, 1);
+  for (sim::TraceRow& row : trace.rows) row.u_delayed = 0;
   const SceneBuilder builder({{"undelayed", trace}}, small_frames());
   const LaneScene lane = builder.build(0.1).lanes[0];
   EXPECT_EQ(lane.command.force, 10);
@@ -136,10 +136,10 @@ TEST_F(FrameSceneTest, HudAndTitleCarryTheSample) {
 TEST(FrameScene, HudShowsAChatteringForceAsItWas) {
   // F alternates +6 / -6 N every 1 ms tick; frames at 30 fps fall between rows. Linear
   // interpolation printed values in between (F -2.000 N): every frame must read +-6.000.
-  report::Trace trace = ramp_trace(0, 0.1, 0.5, 0, 0, 0);
+  sim::Trace trace = ramp_trace(0, 0.1, 0.5, 0, 0, 0);
   trace.rows.clear();
   for (int k = 0; k <= 2000; ++k) {
-    report::TraceRow row;
+    sim::TraceRow row;
     row.t = k * 1e-3;
     row.F = row.F_hat = row.u = row.u_delayed = k % 2 == 0 ? 6 : -6;
     trace.rows.push_back(row);

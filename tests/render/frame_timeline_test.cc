@@ -67,7 +67,7 @@ TEST(FrameTimeline, SpeedAboveOneSkipsSimTime) {
 }
 
 TEST(FrameTimeline, EndDefaultsToTheLongestTrace) {
-  report::Trace short_trace = ramp_trace(0, 0.1, 0, 0, 0, 0);
+  sim::Trace short_trace = ramp_trace(0, 0.1, 0, 0, 0, 0);
   short_trace.rows.resize(short_trace.rows.size() / 2);  // ends at about half the length
   const std::vector<Lane> lanes = {{"short", short_trace},
                                    {"long", ramp_trace(0, 0.1, 0, 0, 0, 0)}};
@@ -112,13 +112,13 @@ TEST(FrameTimeline, RejectsBadLanesNamingTheLane) {
   EXPECT_NE(error_of({{"empty", {}}}, options).find("lane 'empty': trace has no rows"),
             std::string::npos);
 
-  report::Trace backwards = ramp_trace(0, 0.1, 0, 0, 0, 0);
+  sim::Trace backwards = ramp_trace(0, 0.1, 0, 0, 0, 0);
   backwards.rows[5].t = backwards.rows[4].t;
   EXPECT_NE(error_of({{"ok", ramp_trace(0, 0, 0, 0, 0, 0)}, {"stuck", backwards}}, options)
                 .find("lane 'stuck': time does not increase"),
             std::string::npos);
 
-  report::Trace broken = ramp_trace(0, 0.1, 0, 0, 0, 0);
+  sim::Trace broken = ramp_trace(0, 0.1, 0, 0, 0, 0);
   broken.rows[3].F = std::nan("");
   EXPECT_NE(error_of({{"nan", broken}}, options).find("lane 'nan': non-finite value"),
             std::string::npos);

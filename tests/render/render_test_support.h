@@ -22,12 +22,12 @@ inline constexpr double kTraceLength = 2.0;  // s
 // Rows every kTraceStep over [0, kTraceLength]: the slider ramps at `speed` m/s from p0
 // towards a reference that moves at `reference_speed` from r0; friction F and estimate
 // F_hat are constant, the command is a constant 10 N.
-inline report::Trace ramp_trace(double p0, double speed, double r0, double reference_speed,
-                                double friction, double estimate) {
-  report::Trace trace;
+inline sim::Trace ramp_trace(double p0, double speed, double r0, double reference_speed,
+                             double friction, double estimate) {
+  sim::Trace trace;
   const int rows = static_cast<int>(std::lround(kTraceLength / kTraceStep));
   for (int k = 0; k <= rows; ++k) {
-    report::TraceRow row;
+    sim::TraceRow row;
     row.t = k * kTraceStep;
     row.p = p0 + speed * row.t;
     row.v = speed;

@@ -23,7 +23,7 @@ constexpr float kFloatPixel = 1e-3f;  // px, a float image coordinate of a few h
 TEST(StripChart, RangeCoversTheWindowPaddedByEightPercent) {
   // p ramps from 0.1 at 0.2 m/s: over [0.5, 1.5] s it spans 0.2 .. 0.4 m
   const std::vector<Lane> lanes = {{"a", ramp_trace(0.1, 0.2, 0.3, 0, 0, 0)}};
-  const Range range = value_range(lanes, 0.5, 1.5, {&report::TraceRow::p}, 1e-3);
+  const Range range = value_range(lanes, 0.5, 1.5, {&sim::TraceRow::p}, 1e-3);
   EXPECT_NEAR(range.lo, 0.2 - 0.08 * 0.2, kRounding);
   EXPECT_NEAR(range.hi, 0.4 + 0.08 * 0.2, kRounding);
 }
@@ -31,8 +31,7 @@ TEST(StripChart, RangeCoversTheWindowPaddedByEightPercent) {
 TEST(StripChart, RangeSpansEveryLaneAndField) {
   const std::vector<Lane> lanes = {{"a", ramp_trace(0, 0, 0, 0, 2, 3)},
                                    {"b", ramp_trace(0, 0, 0, 0, -1, 0)}};
-  const Range range =
-      value_range(lanes, 0, 2, {&report::TraceRow::F, &report::TraceRow::F_hat}, 1e-2);
+  const Range range = value_range(lanes, 0, 2, {&sim::TraceRow::F, &sim::TraceRow::F_hat}, 1e-2);
   EXPECT_NEAR(range.lo, -1 - 0.08 * 4, kRounding);
   EXPECT_NEAR(range.hi, 3 + 0.08 * 4, kRounding);
 }
@@ -42,13 +41,13 @@ TEST(StripChart, RangeHoldsAForceCarriedInFromBeforeTheWindow) {
   // edge, so the range must reach it (the rows inside the window are all 0)
   std::vector<Lane> lanes = {{"a", ramp_trace(0, 0, 0, 0, 0, 0)}};
   lanes[0].trace.rows[49].F = 5;
-  const Range range = value_range(lanes, 0.495, 2, {&report::TraceRow::F}, 0.01);
+  const Range range = value_range(lanes, 0.495, 2, {&sim::TraceRow::F}, 0.01);
   EXPECT_NEAR(range.hi, 5 + 0.08 * 5, kRounding);
 }
 
 TEST(StripChart, FlatSignalGetsTheMinimumSpanAroundIt) {
   const std::vector<Lane> lanes = {{"a", ramp_trace(0, 0, 0, 0, 6, 6)}};
-  const Range range = value_range(lanes, 0, 2, {&report::TraceRow::F}, 0.01);
+  const Range range = value_range(lanes, 0, 2, {&sim::TraceRow::F}, 0.01);
   EXPECT_NEAR(range.hi - range.lo, 0.01 * 1.16, kRounding);
   EXPECT_NEAR(0.5 * (range.lo + range.hi), 6, kRounding);
 }
@@ -57,8 +56,8 @@ TEST(StripChart, PolylineMapsTheRangeOntoThePlot) {
   const PixelRect plot{10, 20, 100, 50};
   const Range range{0.0, 1.0};
   // p ramps 0 .. 0.4 m over 2 s: each column holds about 2 rows
-  const report::Trace trace = ramp_trace(0, 0.2, 0, 0, 0, 0);
-  const std::vector<float> xy = chart_polyline(trace, &report::TraceRow::p, 0, 2, plot, range);
+  const sim::Trace trace = ramp_trace(0, 0.2, 0, 0, 0, 0);
+  const std::vector<float> xy = chart_polyline(trace, &sim::TraceRow::p, 0, 2, plot, range);
   constexpr size_t kFloats = 2 * kChartVerticesPerColumn;
   ASSERT_EQ(xy.size(), kFloats * 100);
   for (int c = 0; c < 100; ++c) {
@@ -76,21 +75,20 @@ TEST(StripChart, PolylineMapsTheRangeOntoThePlot) {
   }
   // out-of-range values clamp to the plot's edges
   const std::vector<float> high =
-      chart_polyline(ramp_trace(5, 0, 0, 0, 0, 0), &report::TraceRow::p, 0, 2, plot, range);
+      chart_polyline(ramp_trace(5, 0, 0, 0, 0, 0), &sim::TraceRow::p, 0, 2, plot, range);
   EXPECT_FLOAT_EQ(high[1], 20.0f);
   const std::vector<float> low =
-      chart_polyline(ramp_trace(-5, 0, 0, 0, 0, 0), &report::TraceRow::p, 0, 2, plot, range);
+      chart_polyline(ramp_trace(-5, 0, 0, 0, 0, 0), &sim::TraceRow::p, 0, 2, plot, range);
   EXPECT_FLOAT_EQ(low[1], 70.0f);
 }
 
 TEST(StripChart, PolylineKeepsASpikeNarrowerThanAColumn) {
-  report::Trace trace = ramp_trace(0, 0, 0, 0, 0, 0);
+  sim::Trace trace = ramp_trace(0, 0, 0, 0, 0, 0);
   // one row at 1.0 s jumps to the top of the range; 20 columns over 2 s: 10 rows each
   const size_t spike = static_cast<size_t>(1.0 / kTraceStep);
   trace.rows[spike].F = 1;
   const PixelRect plot{0, 0, 20, 100};
-  const std::vector<float> xy =
-      chart_polyline(trace, &report::TraceRow::F, 0, 2, plot, Range{0, 1});
+  const std::vector<float> xy = chart_polyline(trace, &sim::TraceRow::F, 0, 2, plot, Range{0, 1});
   float top = 100;
   for (size_t i = 1; i < xy.size(); i += 2) top = std::min(top, xy[i]);
   EXPECT_FLOAT_EQ(top, 0.0f) << "the spike reaches the plot's top";
@@ -100,11 +98,11 @@ TEST(StripChart, HeldForceIsDrawnAsStepsThroughValuesThatOccurred) {
   // F alternates +6, -6 from row to row (every 10 ms); 500 columns over 2 s: 2.5 columns a
   // row, so most columns fall inside one tick. Linear interpolation drew the ramps between
   // ticks (0 N at the middle); every vertex must sit at +6 or -6.
-  report::Trace trace = ramp_trace(0, 0, 0, 0, 0, 0);
+  sim::Trace trace = ramp_trace(0, 0, 0, 0, 0, 0);
   for (size_t k = 0; k < trace.rows.size(); ++k) trace.rows[k].F = k % 2 == 0 ? 6 : -6;
   const PixelRect plot{0, 0, 500, 120};
   const Range range{-12, 12};
-  const std::vector<float> xy = chart_polyline(trace, &report::TraceRow::F, 0, 2, plot, range);
+  const std::vector<float> xy = chart_polyline(trace, &sim::TraceRow::F, 0, 2, plot, range);
   const float y_plus = 120 - 120 * 18.0f / 24;
   const float y_minus = 120 - 120 * 6.0f / 24;
   int plus = 0;

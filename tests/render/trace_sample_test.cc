@@ -17,8 +17,8 @@ using testing::kTraceStep;
 using testing::ramp_trace;
 
 TEST(TraceSample, InterpolatesStatesAndHoldsTheEnds) {
-  const report::Trace trace = ramp_trace(0.1, 0.2, 0.7, -0.1, 6, 3);
-  const report::TraceRow middle = sample_at(trace, 0.505);
+  const sim::Trace trace = ramp_trace(0.1, 0.2, 0.7, -0.1, 6, 3);
+  const sim::TraceRow middle = sample_at(trace, 0.505);
   EXPECT_NEAR(middle.p, 0.1 + 0.2 * 0.505, 1e-12);
   EXPECT_NEAR(middle.r_p, 0.7 - 0.1 * 0.505, 1e-12);
   EXPECT_DOUBLE_EQ(middle.t, 0.505);
@@ -34,13 +34,13 @@ TEST(TraceSample, InterpolatesStatesAndHoldsTheEnds) {
 TEST(TraceSample, InterpolatesStatesAndHoldsForces) {
   // every column holds its own value k at t = 0 and 3k at t = 1: at t = 0.25 a state is
   // 1.5k, a force still k (row 0's force acts over [0, 1))
-  using Row = report::TraceRow;
+  using Row = sim::TraceRow;
   double Row::*const states[] = {&Row::r_p, &Row::r_v, &Row::v_ref, &Row::p, &Row::v};
   double Row::*const forces[] = {&Row::u,     &Row::u_delayed, &Row::F,     &Row::F_hat,
                                  &Row::a_hat, &Row::d,         &Row::F_comp};
-  static_assert(std::size(states) + std::size(forces) + 1 == report::kTraceColumns.size(),
+  static_assert(std::size(states) + std::size(forces) + 1 == sim::kTraceColumns.size(),
                 "every column but t");
-  report::Trace trace;
+  sim::Trace trace;
   trace.rows.resize(2);
   trace.rows[1].t = 1;
   double k = 1;
@@ -72,16 +72,16 @@ TEST(TraceSample, InterpolatesStatesAndHoldsForces) {
 TEST(TraceSample, ChatteringForceReadsOnlyValuesItTook) {
   // F alternates +6 / -6 N from tick to tick (dt = 1 ms), as naive-mode chatter does: read
   // at any time between the rows, at them, and a hair off them, it is exactly +6 or -6
-  report::Trace trace;
+  sim::Trace trace;
   for (int k = 0; k <= 2000; ++k) {
-    report::TraceRow row;
+    sim::TraceRow row;
     row.t = k * 1e-3;
     row.F = k % 2 == 0 ? 6 : -6;
     trace.rows.push_back(row);
   }
   for (int i = 0; i <= 6000; ++i) {
     const double t = i * (2.0 / 6000);  // three samples a tick, some on rows up to rounding
-    const report::TraceRow row = sample_at(trace, t);
+    const sim::TraceRow row = sample_at(trace, t);
     ASSERT_TRUE(row.F == 6 || row.F == -6) << "t " << t << ": F " << row.F;
     const int tick = static_cast<int>(std::floor(t / 1e-3 + 1e-6));
     EXPECT_EQ(row.F, tick % 2 == 0 ? 6 : -6) << "t " << t;

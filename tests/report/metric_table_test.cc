@@ -21,7 +21,7 @@ namespace {
 // metric's name shows
 Metrics distinct_metrics() {
   Metrics m;
-  m.tracked = TrackedSignal::velocity;
+  m.tracked = sim::TrackedSignal::velocity;
   m.iae = 1.25;
   m.ise = 2.5;
   m.settling_time_2pct = 3.125;
@@ -156,12 +156,12 @@ TEST(MetricTable, CsvColumnsReadBackToTheSameBits) {
 }
 
 TEST(MetricTable, UnitsFollowTheTrackedSignal) {
-  EXPECT_EQ(metric_unit(*find_metric("iae"), TrackedSignal::position), "m s");
-  EXPECT_EQ(metric_unit(*find_metric("iae"), TrackedSignal::velocity), "m/s s");
-  EXPECT_EQ(metric_unit(*find_metric("ise"), TrackedSignal::position), "m^2 s");
-  EXPECT_EQ(metric_unit(*find_metric("ise"), TrackedSignal::velocity), "(m/s)^2 s");
-  EXPECT_EQ(metric_unit(*find_metric("steady_state_error"), TrackedSignal::velocity), "m/s");
-  EXPECT_EQ(metric_unit(*find_metric("u_rms"), TrackedSignal::velocity), "N");
+  EXPECT_EQ(metric_unit(*find_metric("iae"), sim::TrackedSignal::position), "m s");
+  EXPECT_EQ(metric_unit(*find_metric("iae"), sim::TrackedSignal::velocity), "m/s s");
+  EXPECT_EQ(metric_unit(*find_metric("ise"), sim::TrackedSignal::position), "m^2 s");
+  EXPECT_EQ(metric_unit(*find_metric("ise"), sim::TrackedSignal::velocity), "(m/s)^2 s");
+  EXPECT_EQ(metric_unit(*find_metric("steady_state_error"), sim::TrackedSignal::velocity), "m/s");
+  EXPECT_EQ(metric_unit(*find_metric("u_rms"), sim::TrackedSignal::velocity), "N");
 }
 
 TEST(MetricTable, TheReferenceListsEveryMetric) {

@@ -25,10 +25,10 @@ constexpr double kRounding = 1e-12;
 using TimeFunction = std::function<double(double)>;
 
 // a position-control trace with reference r(t) and position p(t)
-Trace position_trace(const TimeFunction& r, const TimeFunction& p) {
-  Trace trace;
+sim::Trace position_trace(const TimeFunction& r, const TimeFunction& p) {
+  sim::Trace trace;
   for (int k = 0; k < kRows; ++k) {
-    TraceRow row;
+    sim::TraceRow row;
     row.t = k * kDt;
     row.r_p = r(row.t);
     row.p = p(row.t);
@@ -38,7 +38,7 @@ Trace position_trace(const TimeFunction& r, const TimeFunction& p) {
 }
 
 Metrics position_metrics(const TimeFunction& r, const TimeFunction& p, double delay = 0) {
-  return compute_metrics(position_trace(r, p), TrackedSignal::position, delay);
+  return compute_metrics(position_trace(r, p), sim::TrackedSignal::position, delay);
 }
 
 const TimeFunction kUnitStep = [](double) { return 1.0; };
@@ -153,17 +153,18 @@ TEST(Metrics, FinalErrorIsTheSignedErrorOfTheLastRowAndDurationTheSimulatedTime)
 }
 
 TEST(Metrics, VelocityModeMeasuresTheVelocityColumnsOnly) {
-  const Trace position = position_trace(kUnitStep, [](double t) { return 1.0 - std::exp(-t); });
-  Trace velocity = position;
-  for (TraceRow& row : velocity.rows) {
+  const sim::Trace position =
+      position_trace(kUnitStep, [](double t) { return 1.0 - std::exp(-t); });
+  sim::Trace velocity = position;
+  for (sim::TraceRow& row : velocity.rows) {
     row.r_v = row.r_p;
     row.v = row.p;
     row.r_p = -7.0;  // the position columns must not matter
     row.p = 3.0;
   }
-  const Metrics p = compute_metrics(position, TrackedSignal::position);
-  const Metrics v = compute_metrics(velocity, TrackedSignal::velocity);
-  EXPECT_EQ(v.tracked, TrackedSignal::velocity);
+  const Metrics p = compute_metrics(position, sim::TrackedSignal::position);
+  const Metrics v = compute_metrics(velocity, sim::TrackedSignal::velocity);
+  EXPECT_EQ(v.tracked, sim::TrackedSignal::velocity);
   EXPECT_EQ(v.iae, p.iae);
   EXPECT_EQ(v.ise, p.ise);
   EXPECT_EQ(v.settling_time_2pct, p.settling_time_2pct);
@@ -175,14 +176,14 @@ TEST(Metrics, VelocityModeMeasuresTheVelocityColumnsOnly) {
 TEST(Metrics, PeakVelocityIsTheLargestSpeedEitherWay) {
   // v = 0.3 sin(2 pi t / 2.5) - 0.1: its extremes are +0.2 and -0.4 m/s, reached at
   // t = 0.625 + 2.5 k and 1.875 + 2.5 k s, which are rows of the 1/64 s grid
-  Trace trace = position_trace(kUnitStep, [](double) { return 0.0; });
-  for (TraceRow& row : trace.rows) row.v = 0.3 * std::sin(2 * M_PI * row.t / 2.5) - 0.1;
-  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  sim::Trace trace = position_trace(kUnitStep, [](double) { return 0.0; });
+  for (sim::TraceRow& row : trace.rows) row.v = 0.3 * std::sin(2 * M_PI * row.t / 2.5) - 0.1;
+  const Metrics m = compute_metrics(trace, sim::TrackedSignal::position);
   EXPECT_NEAR(m.peak_velocity, 0.4, kRounding);
 }
 
 TEST(Metrics, EmptyTraceHasZeroMetrics) {
-  const Metrics m = compute_metrics(Trace{}, TrackedSignal::position);
+  const Metrics m = compute_metrics(sim::Trace{}, sim::TrackedSignal::position);
   EXPECT_EQ(m.iae, 0.0);
   EXPECT_EQ(m.duration, 0.0);
   EXPECT_FALSE(m.settling_time_2pct);
@@ -199,11 +200,11 @@ TEST(Metrics, JsonWritesAnEmptyMetricAsNull) {
 // ---- tail, effort, settling and stall (metrics.h) ----
 
 // the trace above with every column given by a function of the row
-using RowFunction = std::function<void(TraceRow&)>;
-Trace trace_with(const RowFunction& fill, int rows = kRows, double dt = kDt) {
-  Trace trace;
+using RowFunction = std::function<void(sim::TraceRow&)>;
+sim::Trace trace_with(const RowFunction& fill, int rows = kRows, double dt = kDt) {
+  sim::Trace trace;
   for (int k = 0; k < rows; ++k) {
-    TraceRow row;
+    sim::TraceRow row;
     row.t = static_cast<double>(k) * dt;
     fill(row);
     trace.rows.push_back(row);
@@ -215,15 +216,15 @@ constexpr double kTwoPi = 2 * M_PI;
 
 TEST(Metrics, DurationIsTheSimulatedTimeOfARecordedRun) {
   // 20 000 ticks of 1 ms, rows t = k dt as the simulation records them: 20 s, not 19.999
-  const Trace trace = trace_with([](TraceRow&) {}, 20000, 1e-3);
-  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).duration, 20.0);
+  const sim::Trace trace = trace_with([](sim::TraceRow&) {}, 20000, 1e-3);
+  EXPECT_EQ(compute_metrics(trace, sim::TrackedSignal::position).duration, 20.0);
 }
 
 TEST(Metrics, TailPeakToPeakCoversTheLastTenPercentOnly) {
   // from 9 s: e = A sin(8 pi t) (rows at pi/8 steps hit +-1 exactly), v, u, F_hat sines of
   // amplitudes B, C, D; before 9 s everything is 100 times larger and must not count
   const double a = 0.003, b = 0.02, c = 1.5, d = 4.0;
-  const Trace trace = trace_with([&](TraceRow& r) {
+  const sim::Trace trace = trace_with([&](sim::TraceRow& r) {
     const double scale = r.t < 9 ? 100.0 : 1.0;
     const double s = std::sin(kTwoPi * 4 * r.t);
     r.r_p = 1.0;
@@ -232,7 +233,7 @@ TEST(Metrics, TailPeakToPeakCoversTheLastTenPercentOnly) {
     r.u = scale * c * s;
     r.F_hat = -scale * d * s;
   });
-  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  const Metrics m = compute_metrics(trace, sim::TrackedSignal::position);
   EXPECT_NEAR(m.tail_error_pp, 2 * a, kRounding);
   EXPECT_NEAR(m.tail_velocity_pp, 2 * b, kRounding);
   EXPECT_NEAR(m.tail_u_pp, 2 * c, kRounding);
@@ -240,9 +241,9 @@ TEST(Metrics, TailPeakToPeakCoversTheLastTenPercentOnly) {
 }
 
 // a 20 s run at 1 ms whose tail error is A sin(2 pi f t) + a drift
-Trace oscillating_tail(double frequency, double drift_per_second) {
+sim::Trace oscillating_tail(double frequency, double drift_per_second) {
   return trace_with(
-      [&](TraceRow& r) {
+      [&](sim::TraceRow& r) {
         r.r_p = 1.0;
         r.p = 1.0 - 1e-3 * std::sin(kTwoPi * frequency * r.t) - drift_per_second * r.t;
       },
@@ -254,7 +255,7 @@ TEST(Metrics, TailFrequencyIsTheSineOfTheTailErrorBetweenDftBins) {
   // the parabolic refinement must place it within a tenth of a bin
   constexpr double kTenthOfABin = 0.05;  // Hz
   for (const double f : {26.3, 26.0, 3.7, 120.2}) {
-    const Metrics m = compute_metrics(oscillating_tail(f, 0.0), TrackedSignal::position);
+    const Metrics m = compute_metrics(oscillating_tail(f, 0.0), sim::TrackedSignal::position);
     ASSERT_TRUE(m.tail_error_frequency_hz) << f;
     EXPECT_NEAR(*m.tail_error_frequency_hz, f, kTenthOfABin) << f;
   }
@@ -263,7 +264,7 @@ TEST(Metrics, TailFrequencyIsTheSineOfTheTailErrorBetweenDftBins) {
 TEST(Metrics, TailFrequencyIgnoresALinearDrift) {
   // a drift of 10 times the sine's amplitude over the tail would lead a de-meaned DFT to its
   // lowest bin; the removed least-squares line leaves the sine
-  const Metrics m = compute_metrics(oscillating_tail(26.3, 5e-3), TrackedSignal::position);
+  const Metrics m = compute_metrics(oscillating_tail(26.3, 5e-3), sim::TrackedSignal::position);
   ASSERT_TRUE(m.tail_error_frequency_hz);
   EXPECT_NEAR(*m.tail_error_frequency_hz, 26.3, 0.05);
 }
@@ -280,26 +281,26 @@ TEST(Metrics, TailFrequencyPicksTheLargerOfTwoSinesAndIsEmptyForAConstantError) 
   for (int k = 0; k < 2003; ++k) prime.push_back(std::sin(kTwoPi * 26.3 * k * 1e-3));
   ASSERT_TRUE(dominant_frequency(prime, 1e-3));
   EXPECT_NEAR(*dominant_frequency(prime, 1e-3), 26.3, 0.05);
-  EXPECT_FALSE(
-      compute_metrics(oscillating_tail(0.0, 0.0), TrackedSignal::position).tail_error_frequency_hz);
+  EXPECT_FALSE(compute_metrics(oscillating_tail(0.0, 0.0), sim::TrackedSignal::position)
+                   .tail_error_frequency_hz);
 }
 
 TEST(Metrics, EffortOfASquareWaveCommand) {
   // u = +-U switching every 8 rows: RMS U, peak U, 640/8 - 1 = 79 switches of 2U each
   const double u = 3.0;
-  const Trace trace = trace_with([&](TraceRow& r) {
+  const sim::Trace trace = trace_with([&](sim::TraceRow& r) {
     const long k = std::lround(r.t / kDt);
     r.u = (k / 8) % 2 ? -u : u;
   });
-  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  const Metrics m = compute_metrics(trace, sim::TrackedSignal::position);
   EXPECT_NEAR(m.u_rms, u, kRounding);
   EXPECT_EQ(m.u_peak, u);
   EXPECT_NEAR(m.u_total_variation, 79 * 2 * u, kRounding);
 }
 
 // a unit step settled at t = ln 50 (e = e^{-t}), with F_hat swinging +-swing in the tail
-Trace settled_step(double f_hat_swing, double u_swing) {
-  return trace_with([&](TraceRow& r) {
+sim::Trace settled_step(double f_hat_swing, double u_swing) {
+  return trace_with([&](sim::TraceRow& r) {
     const long k = std::lround(r.t / kDt);
     r.r_p = 1.0;
     r.p = 1.0 - std::exp(-r.t);
@@ -314,42 +315,42 @@ TEST(Metrics, SettledNeedsAQuietForceTailNotOnlyTheBand) {
   const double limit = kQuietForceFraction * 6.0;
   // F_hat p-p just under the limit: settled at ln 50
   const Metrics quiet =
-      compute_metrics(settled_step(0.45 * limit, 0.0), TrackedSignal::position, 0, kBreakaway);
+      compute_metrics(settled_step(0.45 * limit, 0.0), sim::TrackedSignal::position, 0, kBreakaway);
   EXPECT_EQ(quiet.settled, true);
   ASSERT_TRUE(quiet.settling_time_2pct);
   EXPECT_NEAR(*quiet.settling_time_2pct, std::log(50.0), kDt);
   // F_hat p-p just over it: the error is as settled as before, the run is not
   const Metrics f_hat =
-      compute_metrics(settled_step(0.55 * limit, 0.0), TrackedSignal::position, 0, kBreakaway);
+      compute_metrics(settled_step(0.55 * limit, 0.0), sim::TrackedSignal::position, 0, kBreakaway);
   EXPECT_EQ(f_hat.settled, false);
   EXPECT_FALSE(f_hat.settling_time_2pct);
   EXPECT_NE(f_hat.not_settled.find("F_hat"), std::string::npos) << f_hat.not_settled;
   EXPECT_EQ(f_hat.max_tail_error, quiet.max_tail_error);
   // the command alike
   const Metrics u =
-      compute_metrics(settled_step(0.0, 0.55 * limit), TrackedSignal::position, 0, kBreakaway);
+      compute_metrics(settled_step(0.0, 0.55 * limit), sim::TrackedSignal::position, 0, kBreakaway);
   EXPECT_EQ(u.settled, false);
   EXPECT_NE(u.not_settled.find("command u"), std::string::npos) << u.not_settled;
 }
 
 TEST(Metrics, SettledNeedsTheTailErrorSwingWithinTheBand) {
   // +-1.5 % around the reference: always inside the 2 % band, but 3 % peak to peak
-  const Trace trace = trace_with([](TraceRow& r) {
+  const sim::Trace trace = trace_with([](sim::TraceRow& r) {
     r.r_p = 1.0;
     r.p = 1.0 + 0.015 * (std::lround(r.t / kDt) % 2 ? 1 : -1);
   });
-  const Metrics m = compute_metrics(trace, TrackedSignal::position);
+  const Metrics m = compute_metrics(trace, sim::TrackedSignal::position);
   EXPECT_EQ(m.settled, false);
   EXPECT_NE(m.not_settled.find("tail error"), std::string::npos) << m.not_settled;
 }
 
 TEST(Metrics, QuietForceScaleIsThePeakCommandWithoutFriction) {
   // no break-away given: the scale is peak |u| = 100 N, the limit 1 N
-  Trace trace = settled_step(0.4, 0.0);
+  sim::Trace trace = settled_step(0.4, 0.0);
   trace.rows[10].u = 100.0;
-  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).settled, true);
-  for (TraceRow& r : trace.rows) r.F_hat *= 1.5;  // 1.2 N p-p
-  EXPECT_EQ(compute_metrics(trace, TrackedSignal::position).settled, false);
+  EXPECT_EQ(compute_metrics(trace, sim::TrackedSignal::position).settled, true);
+  for (sim::TraceRow& r : trace.rows) r.F_hat *= 1.5;  // 1.2 N p-p
+  EXPECT_EQ(compute_metrics(trace, sim::TrackedSignal::position).settled, false);
 }
 
 TEST(Metrics, SettledIsEmptyWithoutAFinalStep) {
@@ -358,13 +359,14 @@ TEST(Metrics, SettledIsEmptyWithoutAFinalStep) {
 
 // a run whose body-side forces u_delayed + F_comp + d are given, against break-away 5 N
 Metrics stall_metrics(double u_delayed, double f_comp, double d, double breakaway = 5.0) {
-  const Trace trace = trace_with([&](TraceRow& r) {
+  const sim::Trace trace = trace_with([&](sim::TraceRow& r) {
     const double ramp = r.t / 10;  // 0 .. 1 over the run
     r.u = r.u_delayed = u_delayed * ramp;
     r.F_comp = f_comp * ramp;
     r.d = d * ramp;
   });
-  return compute_metrics(trace, TrackedSignal::position, 0, std::vector<double>(kRows, breakaway));
+  return compute_metrics(trace, sim::TrackedSignal::position, 0,
+                         std::vector<double>(kRows, breakaway));
 }
 
 TEST(Metrics, StalledWhenTheForceOnTheBodyNeverExceedsBreakaway) {
@@ -386,7 +388,8 @@ TEST(Metrics, StalledWhenTheForceOnTheBodyNeverExceedsBreakaway) {
 
 TEST(Metrics, NoStallVerdictWithoutFriction) {
   EXPECT_FALSE(stall_metrics(0.0, 0.0, 0.0, 0.0).stalled);
-  EXPECT_FALSE(compute_metrics(trace_with([](TraceRow&) {}), TrackedSignal::position).stalled);
+  EXPECT_FALSE(
+      compute_metrics(trace_with([](sim::TraceRow&) {}), sim::TrackedSignal::position).stalled);
 }
 
 TEST(Metrics, JsonKeepsTheOldKeysAndAddsTheNewOnes) {

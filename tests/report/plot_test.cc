@@ -30,11 +30,11 @@ constexpr double kMinMargin = 0.05;  // of the data's span, on each side
 
 // A step response toward r_p = 1 with friction chattering at rest (chatter = true) or
 // smooth; F_hat ramps to the Coulomb level.
-Trace synthetic(bool chatter, double reach) {
-  Trace trace;
+sim::Trace synthetic(bool chatter, double reach) {
+  sim::Trace trace;
   const long n = std::lround(kDuration / kDt);
   for (long k = 0; k < n; ++k) {
-    TraceRow r;
+    sim::TraceRow r;
     r.t = static_cast<double>(k) * kDt;
     r.r_p = 1.0;
     r.p = reach * (1 - std::exp(-r.t));
@@ -74,18 +74,18 @@ std::vector<std::pair<double, double>> y_ranges(const std::string& script) {
 
 class PlotScript : public ::testing::Test {
  protected:
-  Trace uncompensated_ = synthetic(true, 0.07);
-  Trace compensated_ = synthetic(false, 1.0);
+  sim::Trace uncompensated_ = synthetic(true, 0.07);
+  sim::Trace compensated_ = synthetic(false, 1.0);
   std::vector<PlotCase> cases_ = {{"uncompensated", "", false, &uncompensated_},
                                   {"compensated", "", true, &compensated_}};
-  std::string script(TrackedSignal tracked, const PlotLayout& layout = {}) const {
+  std::string script(sim::TrackedSignal tracked, const PlotLayout& layout = {}) const {
     return plot_script(cases_, {&uncompensated_, &compensated_}, "4_1_step", tracked, layout);
   }
 };
 
 TEST_F(PlotScript, EachCaseKeepsOneColourInEveryPanel) {
   std::map<std::string, std::set<std::string>> colours;  // case -> colours it is drawn in
-  for (const Key& k : keys_of(script(TrackedSignal::position))) {
+  for (const Key& k : keys_of(script(sim::TrackedSignal::position))) {
     if (k.title == "r_p") continue;
     colours[k.title.substr(0, k.title.find(' '))].insert(k.colour);
   }
@@ -97,36 +97,36 @@ TEST_F(PlotScript, EachCaseKeepsOneColourInEveryPanel) {
 
 TEST_F(PlotScript, EstimateOnlyForTheCaseWhoseObserverRan) {
   std::set<std::string> titles;
-  for (const Key& k : keys_of(script(TrackedSignal::position))) titles.insert(k.title);
+  for (const Key& k : keys_of(script(sim::TrackedSignal::position))) titles.insert(k.title);
   EXPECT_TRUE(titles.count("compensated F_hat"));
   EXPECT_FALSE(titles.count("uncompensated F_hat"));
   EXPECT_TRUE(titles.count("uncompensated F"));
 }
 
 TEST_F(PlotScript, PositionModeHasAForcePanelWithCommandAndDrive) {
-  const std::string s = script(TrackedSignal::position);
+  const std::string s = script(sim::TrackedSignal::position);
   EXPECT_NE(s.find("set ylabel 'force (N)'"), std::string::npos);
   std::set<std::string> titles;
   for (const Key& k : keys_of(s)) titles.insert(k.title);
   EXPECT_TRUE(titles.count("compensated u"));
   EXPECT_TRUE(titles.count("compensated u_delayed+F_comp"));
   EXPECT_EQ(y_ranges(s).size(), 4u);  // position, velocity, force, friction
-  EXPECT_EQ(y_ranges(script(TrackedSignal::velocity)).size(), 3u);
+  EXPECT_EQ(y_ranges(script(sim::TrackedSignal::velocity)).size(), 3u);
 }
 
 TEST_F(PlotScript, ReferenceSitsInsideTheYRangeWithAMargin) {
   // position panel: the data span [0, 1] (p from 0, r_p = 1)
-  const auto position = y_ranges(script(TrackedSignal::position)).front();
+  const auto position = y_ranges(script(sim::TrackedSignal::position)).front();
   EXPECT_GE(position.second - 1.0, kMinMargin * 1.0);
   EXPECT_GE(0.0 - position.first, kMinMargin * 1.0);
   // velocity mode: r_v = 0.5 constant, v in [0, 1]
-  const auto velocity = y_ranges(script(TrackedSignal::velocity)).front();
+  const auto velocity = y_ranges(script(sim::TrackedSignal::velocity)).front();
   EXPECT_GE(velocity.second - 1.0, kMinMargin);
   EXPECT_LE(velocity.first, -kMinMargin);
 }
 
 TEST_F(PlotScript, ChatterIsABandUnderTheLines) {
-  const std::string s = script(TrackedSignal::position);
+  const std::string s = script(sim::TrackedSignal::position);
   // friction panel (the 4th): the chattering F is a band, the smooth F a line
   const size_t friction = s.find("set ylabel 'friction (N)'");
   const size_t plot = s.find("plot ", friction);
@@ -139,7 +139,7 @@ TEST_F(PlotScript, ChatterIsABandUnderTheLines) {
 
 TEST_F(PlotScript, DataIsDecimatedToThePlotWidth) {
   const PlotLayout layout;
-  const std::string s = script(TrackedSignal::position, layout);
+  const std::string s = script(sim::TrackedSignal::position, layout);
   // every data row is "t y" or "t low high"; 20 000 samples per series in the traces
   std::istringstream in(s);
   std::string line;
@@ -162,7 +162,7 @@ TEST_F(PlotScript, DataIsDecimatedToThePlotWidth) {
 
 TEST_F(PlotScript, LegendsSitRightOfThePlotArea) {
   const PlotLayout layout;
-  const std::string s = script(TrackedSignal::position, layout);
+  const std::string s = script(sim::TrackedSignal::position, layout);
   static const std::regex key_at("set key at screen ([0-9.]+),");
   const double right = static_cast<double>(layout.left + layout.plot_width()) / layout.width;
   int keys = 0;
@@ -179,7 +179,7 @@ TEST_F(PlotScript, GnuplotWritesAPngOfTheRequestedSize) {
   fs::create_directories(dir);
   const PlotLayout layout{.width = 900, .panel_height = 200};
   const fs::path png = dir / "plot.png";
-  plot_cases(cases_, "4_1_step", TrackedSignal::position, png, layout);
+  plot_cases(cases_, "4_1_step", sim::TrackedSignal::position, png, layout);
   std::ifstream in(png, std::ios::binary);
   ASSERT_TRUE(in);
   unsigned char header[24] = {};

@@ -52,18 +52,19 @@ std::string bytes_of(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-double TraceRow::*const kFields[] = {&TraceRow::r_p,       &TraceRow::r_v, &TraceRow::v_ref,
-                                     &TraceRow::p,         &TraceRow::v,   &TraceRow::u,
-                                     &TraceRow::u_delayed, &TraceRow::F,   &TraceRow::F_hat,
-                                     &TraceRow::a_hat,     &TraceRow::d,   &TraceRow::F_comp};
+double sim::TraceRow::*const kFields[] = {
+    &sim::TraceRow::r_p,       &sim::TraceRow::r_v, &sim::TraceRow::v_ref,
+    &sim::TraceRow::p,         &sim::TraceRow::v,   &sim::TraceRow::u,
+    &sim::TraceRow::u_delayed, &sim::TraceRow::F,   &sim::TraceRow::F_hat,
+    &sim::TraceRow::a_hat,     &sim::TraceRow::d,   &sim::TraceRow::F_comp};
 
 // one row per awkward value, that value in every column but t (rotated so each column
 // sees each value), t increasing through awkward steps
-Trace awkward_trace() {
-  Trace trace;
+sim::Trace awkward_trace() {
+  sim::Trace trace;
   const size_t n = std::size(kAwkward);
   for (size_t i = 0; i < n; ++i) {
-    TraceRow row;
+    sim::TraceRow row;
     row.t = static_cast<double>(i) / 3.0 + 1e-300;
     for (size_t f = 0; f < std::size(kFields); ++f) row.*kFields[f] = kAwkward[(i + f) % n];
     trace.rows.push_back(row);
@@ -72,9 +73,9 @@ Trace awkward_trace() {
 }
 
 TEST_F(TraceFile, RoundTripKeepsEveryBit) {
-  const Trace written = awkward_trace();
+  const sim::Trace written = awkward_trace();
   write_trace_csv(written, path("trace.csv"));
-  const Trace read = read_trace_csv(path("trace.csv"));
+  const sim::Trace read = read_trace_csv(path("trace.csv"));
   ASSERT_EQ(read.rows.size(), written.rows.size());
   for (size_t i = 0; i < written.rows.size(); ++i) {
     EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].t),
@@ -83,7 +84,7 @@ TEST_F(TraceFile, RoundTripKeepsEveryBit) {
     for (size_t f = 0; f < std::size(kFields); ++f)
       EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].*kFields[f]),
                 std::bit_cast<std::uint64_t>(written.rows[i].*kFields[f]))
-          << "row " << i << " column " << kTraceColumns[f + 1] << ": wrote "
+          << "row " << i << " column " << sim::kTraceColumns[f + 1] << ": wrote "
           << written.rows[i].*kFields[f] << ", read " << read.rows[i].*kFields[f];
   }
 }
@@ -95,8 +96,8 @@ TEST_F(TraceFile, RewritingWhatWasReadGivesTheSameBytes) {
 }
 
 TEST_F(TraceFile, WritesTheHeaderAndTheShortestDecimalForms) {
-  Trace trace;
-  TraceRow row;
+  sim::Trace trace;
+  sim::TraceRow row;
   row.t = 0.1;
   row.r_p = 1.0 / 3.0;
   row.p = -0.0;
@@ -116,10 +117,10 @@ TEST_F(TraceFile, ReadingRejectsTimesThatDoNotIncrease) {
 // the optional groups: written only when asked for, read back with their bits, and a
 // trace without them is still read (its extras empty)
 TEST_F(TraceFile, OptionalColumnGroupsRoundTripAndStayOutWhenOff) {
-  Trace trace;
-  trace.extras = kTraceLimiter | kTraceSensor;
+  sim::Trace trace;
+  trace.extras = sim::kTraceLimiter | sim::kTraceSensor;
   for (int i = 0; i < 4; ++i) {
-    TraceRow row;
+    sim::TraceRow row;
     row.t = 0.001 * i;
     row.limiter_in = kAwkward[i];
     row.limiter_out = kAwkward[i + 1];
@@ -131,7 +132,7 @@ TEST_F(TraceFile, OptionalColumnGroupsRoundTripAndStayOutWhenOff) {
   const std::string bytes = bytes_of(path("extra.csv"));
   EXPECT_EQ(bytes.substr(0, bytes.find('\n') + 1), trace_header(trace.extras));
   EXPECT_NE(bytes.find(",limiter_in,limiter_out,p_meas,v_meas\n"), std::string::npos);
-  const Trace read = read_trace_csv(path("extra.csv"));
+  const sim::Trace read = read_trace_csv(path("extra.csv"));
   EXPECT_EQ(read.extras, trace.extras);
   for (size_t i = 0; i < read.rows.size(); ++i) {
     EXPECT_EQ(std::bit_cast<std::uint64_t>(read.rows[i].limiter_in),
@@ -142,9 +143,9 @@ TEST_F(TraceFile, OptionalColumnGroupsRoundTripAndStayOutWhenOff) {
   write_trace_csv(read, path("again.csv"));
   EXPECT_EQ(bytes_of(path("again.csv")), bytes);
   // one group only, and none: the base header alone
-  trace.extras = kTraceSensor;
+  trace.extras = sim::kTraceSensor;
   write_trace_csv(trace, path("sensor.csv"));
-  EXPECT_EQ(read_trace_csv(path("sensor.csv")).extras, kTraceSensor);
+  EXPECT_EQ(read_trace_csv(path("sensor.csv")).extras, sim::kTraceSensor);
   EXPECT_EQ(bytes_of(path("sensor.csv")).find("limiter"), std::string::npos);
   trace.extras = 0;
   write_trace_csv(trace, path("base.csv"));

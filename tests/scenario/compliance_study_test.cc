@@ -35,7 +35,7 @@ TEST(ComplianceStudy, RigidCaseIsTheThesisRun) {
   const auto thesis = testing::run_file("scenarios/thesis/4_1_step.ini");
   ASSERT_EQ(rigid.trace.rows.size(), thesis.trace.rows.size());
   for (size_t k = 0; k < rigid.trace.rows.size(); ++k)
-    ASSERT_EQ(std::memcmp(&rigid.trace.rows[k], &thesis.trace.rows[k], sizeof(report::TraceRow)), 0)
+    ASSERT_EQ(std::memcmp(&rigid.trace.rows[k], &thesis.trace.rows[k], sizeof(sim::TraceRow)), 0)
         << "row " << k;
 }
 

@@ -13,7 +13,7 @@ TEST(FrictionScenarios, BreakAwayRampStartsMotionWithinOneTickOfTheBreakAwayForc
   const auto r = testing::run_file("scenarios/friction/breakaway.ini");
   ASSERT_FALSE(r.diverged);
   const double increment = 0.5 * 1e-3;  // drive.rate * dt, N per tick
-  const report::TraceRow* first = nullptr;
+  const sim::TraceRow* first = nullptr;
   for (size_t i = 0; i + 1 < r.trace.rows.size(); ++i)
     if (r.trace.rows[i + 1].v != 0.0) {
       first = &r.trace.rows[i];  // the tick whose force set the body moving

@@ -61,7 +61,7 @@ TEST(ServoKeys, KeysTheRunDoesNotReadAreWarnedOf) {
       kIni, {"--actuator.u_max=3", "--actuator.anti_windup=false", "--sensor.noise=1e-6",
              "--sensor.seed=3", "--sensor.velocity=filtered", "--sensor.velocity_cutoff=10"});
   EXPECT_TRUE(scenario::unused_keys(read).empty());
-  EXPECT_EQ(scenario::trace_extras(read), report::kTraceLimiter | report::kTraceSensor);
+  EXPECT_EQ(scenario::trace_extras(read), sim::kTraceLimiter | sim::kTraceSensor);
   EXPECT_EQ(scenario::trace_extras(testing::load_scenario(kIni)), 0u);
 }
 

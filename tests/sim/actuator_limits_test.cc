@@ -134,7 +134,7 @@ TEST(ActuatorLimits, ForceAtTheBodyNeverLeavesTheLimitWithTheObserverOn) {
                                         {"--actuator.u_max=4", "--actuator.slew_rate=50",
                                          "--disturbance.shape=sine", "--disturbance.amplitude=3"});
   ASSERT_FALSE(result.diverged);
-  EXPECT_EQ(result.trace.extras, report::kTraceLimiter);
+  EXPECT_EQ(result.trace.extras, sim::kTraceLimiter);
   double last = 0, widest = 0;
   for (const auto& row : result.trace.rows) {
     ASSERT_LE(std::abs(row.limiter_out), kUMax) << row.t;

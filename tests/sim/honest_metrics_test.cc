@@ -23,7 +23,7 @@ std::string lugre_step() {
 }
 
 // zero crossings of the de-meaned tail error per 2 s: an independent frequency estimate
-double zero_crossing_frequency(const report::Trace& trace) {
+double zero_crossing_frequency(const sim::Trace& trace) {
   const auto& rows = trace.rows;
   const size_t start = rows.size() - rows.size() / 10;
   double mean = 0;

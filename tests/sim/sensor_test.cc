@@ -50,7 +50,7 @@ velocity = 0.05
 TEST(Sensor, EncoderReadingLiesExactlyOnTheGridWithinHalfAStep) {
   constexpr double kResolution = 1e-6;
   const auto result = testing::run(testing::load_scenario(kLoop, {"--sensor.resolution=1e-6"}));
-  ASSERT_EQ(result.trace.extras, report::kTraceSensor);
+  ASSERT_EQ(result.trace.extras, sim::kTraceSensor);
   for (const auto& row : result.trace.rows) {
     ASSERT_EQ(row.p_meas, kResolution * std::round(row.p_meas / kResolution)) << row.t;
     ASSERT_LE(std::abs(row.p_meas - row.p), 0.5 * kResolution * (1 + 1e-9)) << row.t;

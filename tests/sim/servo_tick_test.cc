@@ -11,7 +11,7 @@
 namespace sliderlab::sim {
 namespace {
 
-bool same_bits(const report::TraceRow& a, const report::TraceRow& b) {
+bool same_bits(const sim::TraceRow& a, const sim::TraceRow& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 

@@ -170,8 +170,8 @@ TEST(TwoMassRig, TheTraceGivesEachBodysFrictionAndTheirSumAsF) {
       "[drive]\namplitude = 5\n[observer]\nenabled = false\n[friction]\nmodel = coulomb\n"
       "a_c = 0.3\n[load_friction]\nmodel = coulomb\na_c = 0.5\n[plant]\ndelay = 0\n");
   const sim::RunResult run = testing::run(s);
-  ASSERT_EQ(run.trace.extras, report::kTraceLoad);
-  for (const report::TraceRow& row : run.trace.rows) {
+  ASSERT_EQ(run.trace.extras, sim::kTraceLoad);
+  for (const sim::TraceRow& row : run.trace.rows) {
     ASSERT_EQ(row.F, row.F_motor + row.F_load) << row.t;
     if (row.t < 4) continue;
     EXPECT_EQ(row.F_motor, 0.3) << row.t;

@@ -16,15 +16,19 @@
 #include "report/trace.h"
 #include "sim/simulation.h"
 
-namespace sliderlab::sim {
+namespace sliderlab::scenario {
 
 // Builds the same setup on every call.
-using SetupBuilder = std::function<SimulationSetup()>;
+using SetupBuilder = std::function<sim::SimulationSetup()>;
 
 // The metrics of the run, with its divergence (metrics.diverged, metrics.divergence);
 // also, when given, each row to `rows` as it is made. reference_delay: the plant's Td, s.
 // Throws util::Interrupted when interrupted (the sinks then hold a partial run).
-report::Metrics simulate_measured(const SetupBuilder& build, report::TrackedSignal tracked,
-                                  double reference_delay, report::TraceSink* rows = nullptr);
+report::Metrics simulate_measured(const SetupBuilder& build, sim::TrackedSignal tracked,
+                                  double reference_delay, sim::TraceSink* rows = nullptr);
 
-}  // namespace sliderlab::sim
+// The tracking metrics of a run held in memory, with its divergence.
+report::Metrics metrics_of(const sim::RunResult& run, sim::TrackedSignal tracked,
+                           double reference_delay);
+
+}  // namespace sliderlab::scenario

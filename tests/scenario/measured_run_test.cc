@@ -2,7 +2,7 @@
 // ticks) against the in-memory route (the whole trace, then write_trace_csv,
 // compute_metrics and plot_script): the same bytes and bits on every thesis scenario, on
 // a run that diverges (measured again, metrics only) and with a decimated trace.
-#include "sim/measured_run.h"
+#include "scenario/measured_run.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -27,10 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // the in-memory route: every row with its break-away
-struct Recorded : report::TraceSink {
-  report::Trace trace;
+struct Recorded : sim::TraceSink {
+  sim::Trace trace;
   std::vector<double> breakaway;
-  void add(const report::TraceRow& row, double b) override {
+  void add(const sim::TraceRow& row, double b) override {
     trace.rows.push_back(row);
     breakaway.push_back(b);
   }
@@ -76,9 +76,9 @@ class Routes : public ::testing::Test {
   // streams the scenario's run to trace.csv, metrics and plot columns, and checks each
   // against the in-memory route; returns the streamed metrics
   report::Metrics check(const scenario::Scenario& s, const std::string& what) {
-    const report::TrackedSignal tracked =
-        s.position_mode() ? report::TrackedSignal::position : report::TrackedSignal::velocity;
-    const sim::SetupBuilder build = [&s] { return scenario::build_simulation(s); };
+    const sim::TrackedSignal tracked =
+        s.position_mode() ? sim::TrackedSignal::position : sim::TrackedSignal::velocity;
+    const scenario::SetupBuilder build = [&s] { return scenario::build_simulation(s); };
 
     Recorded memory;
     const sim::RunEnd end = sim::Simulation(build()).run(memory);
@@ -95,8 +95,8 @@ class Routes : public ::testing::Test {
     const long ticks = sim::Simulation::planned_ticks(s.duration, s.dt);
     report::PlotRecorder plot("", s.observer_enabled, tracked,
                               report::PlotAxis::of_run(ticks, s.dt));
-    report::TraceSinks sinks({&writer, &plot});
-    const report::Metrics streamed = sim::simulate_measured(build, tracked, s.delay, &sinks);
+    sim::TraceSinks sinks({&writer, &plot});
+    const report::Metrics streamed = scenario::simulate_measured(build, tracked, s.delay, &sinks);
     writer.commit();
 
     expect_identical(streamed, expected, what);
@@ -140,10 +140,10 @@ TEST_F(Routes, ADecimatedTraceKeepsEveryNthRowAndTheLast) {
   constexpr long kEvery = 7;
   {
     report::TraceWriter writer(dir_ / "every.csv", kEvery);
-    for (const report::TraceRow& row : full.trace.rows) writer.add(row, 0.0);
+    for (const sim::TraceRow& row : full.trace.rows) writer.add(row, 0.0);
     writer.commit();
   }
-  report::Trace expected;
+  sim::Trace expected;
   for (size_t k = 0; k < full.trace.rows.size(); k += kEvery)
     expected.rows.push_back(full.trace.rows[k]);
   if ((full.trace.rows.size() - 1) % kEvery != 0) expected.rows.push_back(full.trace.rows.back());
@@ -162,7 +162,7 @@ TEST_F(Routes, AnUncommittedTraceLeavesNoFile) {
 
 TEST(Overlay, RecordedCasesGiveTheFigureOfTheirTraces) {
   // compare's figure: each case keeps only its columns, on the span of them all
-  std::vector<report::Trace> traces;
+  std::vector<sim::Trace> traces;
   std::vector<report::PlotCase> cases;
   std::vector<report::PlotRecorder> recorders;
   const fs::path file = fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis/4_1_step.ini";
@@ -173,19 +173,18 @@ TEST(Overlay, RecordedCasesGiveTheFigureOfTheirTraces) {
     traces.push_back(testing::run(s).trace);
     cases.push_back({name, "", s.observer_enabled, &traces.back()});
     recorders.emplace_back(
-        name, s.observer_enabled, report::TrackedSignal::position,
+        name, s.observer_enabled, sim::TrackedSignal::position,
         report::PlotAxis::of_run(sim::Simulation::planned_ticks(s.duration, s.dt), s.dt));
-    const sim::SetupBuilder build = [&s] { return scenario::build_simulation(s); };
-    sim::simulate_measured(build, report::TrackedSignal::position, s.delay, &recorders.back());
+    const scenario::SetupBuilder build = [&s] { return scenario::build_simulation(s); };
+    scenario::simulate_measured(build, sim::TrackedSignal::position, s.delay, &recorders.back());
   }
-  std::vector<const report::Trace*> trace_pointers;
-  for (const report::Trace& t : traces) trace_pointers.push_back(&t);
+  std::vector<const sim::Trace*> trace_pointers;
+  for (const sim::Trace& t : traces) trace_pointers.push_back(&t);
   std::vector<const report::PlotRecorder*> recorded;
   for (const report::PlotRecorder& r : recorders) recorded.push_back(&r);
   ASSERT_EQ(recorded.size(), 3u);
-  EXPECT_TRUE(
-      report::recorded_plot_script(recorded, "4_1_step") ==
-      report::plot_script(cases, trace_pointers, "4_1_step", report::TrackedSignal::position));
+  EXPECT_TRUE(report::recorded_plot_script(recorded, "4_1_step") ==
+              report::plot_script(cases, trace_pointers, "4_1_step", sim::TrackedSignal::position));
 }
 
 TEST(MetricsAccumulator, RowsThatMissThePlanGiveNoMetrics) {
