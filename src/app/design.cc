@@ -262,7 +262,7 @@ DesignedLoop design_from_parameters(const LoopParameters& p) {
     if (p.wd && !spec.objective.reject_sine_frequency)
       throw InputError("--wd is only used with the sine_disturbance objective", "wd");
     spec.q_denominator = p.q_denominator;
-    return {p.loop, spec, control::design_loop(spec)};
+    return {p.loop, spec, false, control::design_loop(spec)};
   } catch (const std::invalid_argument& e) {
     // the engine blames its parameters by these names; anything else is the objective's
     std::string field = "objective";

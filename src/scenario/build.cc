@@ -87,16 +87,42 @@ std::unique_ptr<control::FrictionEstimator> make_observer(const Scenario& s) {
 
 }  // namespace
 
+namespace {
+
+bool same_request(const DesignedLoop& a, const DesignedLoop& b) {
+  const control::DesignObjective& x = a.spec.objective;
+  const control::DesignObjective& y = b.spec.objective;
+  return a.loop == b.loop && a.through_velocity_loop == b.through_velocity_loop &&
+         a.spec.K == b.spec.K && a.spec.delay == b.spec.delay &&
+         a.spec.q_denominator == b.spec.q_denominator && x.ramp_tracking == y.ramp_tracking &&
+         x.reject_constant == y.reject_constant && x.reject_ramp == y.reject_ramp &&
+         x.reject_sine_frequency == y.reject_sine_frequency;
+}
+
+}  // namespace
+
 std::vector<DesignedLoop> design_loops(const Scenario& s, const Sources& sources) {
   std::vector<DesignedLoop> loops;
+  // the loops before this one were taken from s.designed_loops (a position loop on the
+  // closed velocity loop depends on the velocity loop's design)
+  bool reusing = s.designed_loops != nullptr;
   const auto add = [&](LoopRole loop, const LoopSpec& spec) {
     const std::string section = std::string(util::enum_name(loop)) + "_loop";
     try {
-      DesignedLoop designed{loop, loop_spec(spec, s.controller_delay()), {}};
-      const bool true_plant = loop == LoopRole::position && spec.plant == LoopPlant::velocity_loop;
-      designed.design = true_plant ? control::design_position_loop_true_plant(
-                                         designed.spec, loops.front().design.T0)
-                                   : control::design_loop(designed.spec);
+      DesignedLoop designed{loop,
+                            loop_spec(spec, s.controller_delay()),
+                            loop == LoopRole::position && spec.plant == LoopPlant::velocity_loop,
+                            {}};
+      const std::size_t index = loops.size();
+      reusing = reusing && index < s.designed_loops->size() &&
+                same_request((*s.designed_loops)[index], designed);
+      if (reusing)
+        designed.design = (*s.designed_loops)[index].design;
+      else
+        designed.design =
+            designed.through_velocity_loop
+                ? control::design_position_loop_true_plant(designed.spec, loops.front().design.T0)
+                : control::design_loop(designed.spec);
       loops.push_back(std::move(designed));
     } catch (const util::FieldError& e) {
       sources.fail(section + "." + e.field(), e.what());
@@ -184,7 +210,7 @@ sim::SimulationSetup build_simulation(const Scenario& s) {
   return setup;
 }
 
-report::TraceExtras trace_extras(const Scenario& s) {
+sim::TraceExtras trace_extras(const Scenario& s) {
   return sim::Simulation::trace_extras(build_simulation(s));
 }
 

@@ -18,9 +18,11 @@ namespace sliderlab::scenario {
 // The designed loops of a Smith scenario: "velocity", then "position" in position mode,
 // the position loop designed against the plant its spec names. Throws ScenarioError
 // naming the key of a design that cannot be made.
+// A scenario's designed_loops are returned as they are while its loops' specs equal theirs.
 struct DesignedLoop {
   LoopRole loop = LoopRole::velocity;
   control::LoopDesignSpec spec;
+  bool through_velocity_loop = false;  // a position loop designed on the closed velocity loop
   control::LoopDesign design;
 };
 std::vector<DesignedLoop> design_loops(const Scenario& scenario);
@@ -35,6 +37,6 @@ std::unique_ptr<friction::FrictionModel> make_friction_model(const Scenario& sce
 sim::SimulationSetup build_simulation(const Scenario& scenario);
 
 // The trace's optional column groups the scenario's servo parts add (none by default).
-report::TraceExtras trace_extras(const Scenario& scenario);
+sim::TraceExtras trace_extras(const Scenario& scenario);
 
 }  // namespace sliderlab::scenario

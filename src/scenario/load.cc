@@ -5,6 +5,7 @@
 #include <cctype>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "scenario/keys.h"
@@ -317,7 +318,7 @@ Scenario load_sources(const std::string* scenario_text, const std::string& scena
   }
   for (const FrictionSection& section : friction_sections())
     drop_switched_away_parameters(s, section, sources);
-  validate(s, sources);
+  s.designed_loops = std::make_shared<const std::vector<DesignedLoop>>(validate(s, sources));
   s.resolved_ini = resolved_ini(s);
   s.given = sources.all();
   return s;

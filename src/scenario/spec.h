@@ -8,9 +8,11 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "friction/friction_model.h"
 #include "sim/benchmark_quantities.h"
@@ -91,6 +93,8 @@ struct LoopSpec {
   bool mass_normalised = true;
 };
 
+struct DesignedLoop;  // build.h
+
 struct Scenario {
   std::string name = "scenario";
   std::string description;
@@ -161,6 +165,9 @@ struct Scenario {
   std::string resolved_ini;
   // every key some source gave (defaults excluded) -> that source, for unused.h
   std::map<std::string, std::string> given;
+  // the loop designs validation made (build.h): reused while the scenario asks for the
+  // same loops, so a run designs each loop once however often it is built
+  std::shared_ptr<const std::vector<DesignedLoop>> designed_loops;
 
   bool position_mode() const { return control_mode == ControlMode::position; }
   // the rigid body the designs assume: the motor and, on a two-mass rig, the load

@@ -144,7 +144,7 @@ void validate_servo(const Scenario& s, const Sources& sources) {
 
 }  // namespace
 
-void validate(const Scenario& s, const Sources& src) {
+std::vector<DesignedLoop> validate(const Scenario& s, const Sources& src) {
   src.require(!s.name.empty(), "scenario.name",
               "is empty; give a short name (it names the output folder)");
   src.require(s.duration > 0, "scenario.duration", "must be > 0");
@@ -183,12 +183,14 @@ void validate(const Scenario& s, const Sources& src) {
     }
   src.require(s.velocity_loop.K > 0, "velocity_loop.K", "must be > 0");
   src.require(s.position_loop.K > 0, "position_loop.K", "must be > 0");
-  if (s.controller_type == ControllerType::smith) design_loops(s, src);
+  std::vector<DesignedLoop> loops;
+  if (s.controller_type == ControllerType::smith) loops = design_loops(s, src);
   validate_signal(s.position_reference, "position_reference", src);
   validate_signal(s.velocity_reference, "velocity_reference", src);
   validate_signal(s.disturbance, "disturbance", src);
   src.require(s.max_position > 0, "limits.max_position", "must be > 0");
   src.require(s.max_velocity > 0, "limits.max_velocity", "must be > 0");
+  return loops;
 }
 
 }  // namespace sliderlab::scenario
