@@ -84,4 +84,12 @@ std::vector<std::string> split_list(const std::string& list, char separator) {
   }
 }
 
+bool wants_markdown_table(const std::string& command, const std::vector<std::string>& args) {
+  const bool markdown = !args.empty() && args[0] == "--markdown";
+  if (args.size() > 1 || (!args.empty() && !markdown && args[0] != "--help" && args[0] != "-h"))
+    throw UsageError("unexpected argument '" + args.back() + "' (" + command +
+                     " takes --markdown or nothing)");
+  return markdown;
+}
+
 }  // namespace sliderlab::cli

@@ -41,4 +41,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args,
 // "a,b,,c" → {"a", "b", "", "c"}: the values of a list option, empty ones kept.
 std::vector<std::string> split_list(const std::string& list, char separator = ',');
 
+// The arguments of a command that prints a reference table (keys, metrics): nothing or
+// --help (the table is its own description) for text, --markdown for the docs' page.
+// Returns whether Markdown was asked; throws UsageError naming anything else.
+bool wants_markdown_table(const std::string& command, const std::vector<std::string>& args);
+
 }  // namespace sliderlab::cli

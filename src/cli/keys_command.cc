@@ -84,12 +84,7 @@ void print_markdown() {
 }  // namespace
 
 int keys_main(const std::vector<std::string>& args) {
-  // --help shows the same table: it is the description
-  const bool markdown = !args.empty() && args[0] == "--markdown";
-  if (args.size() > 1 || (!args.empty() && !markdown && args[0] != "--help" && args[0] != "-h"))
-    throw UsageError("unexpected argument '" + args.back() +
-                     "' (keys takes --markdown or nothing)");
-  if (markdown)
+  if (wants_markdown_table("keys", args))
     print_markdown();
   else
     print_table();

@@ -5,6 +5,7 @@
 
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
+#include "report/metric_table.h"
 #include "scenario/describe.h"
 #include "util/work_limits.h"
 
@@ -20,20 +21,6 @@ void print_usage(const RunsCommand& command, const po::options_description& opti
             << command.writes << "\n"
             << "Any scenario key can be set as --section.key=value (see `sliderlab keys`).\n\n"
             << options << "\nexit codes: " << command.exit_codes << "\n";
-}
-
-std::string seconds_or_dash(const std::optional<double>& t) {
-  if (!t) return "not settled";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f s", *t);
-  return buffer;
-}
-
-std::string hertz_or_dash(const std::optional<double>& f) {
-  if (!f) return "-";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g Hz", *f);
-  return buffer;
 }
 
 }  // namespace
@@ -102,26 +89,11 @@ std::optional<ParsedRuns> parse_runs(const RunsCommand& command,
 void print_summary(const app::Run& run) {
   const report::Metrics& m = run.metrics;
   const scenario::Scenario& s = run.scenario;
-  const bool position = m.tracked == sim::TrackedSignal::position;
   std::printf("%s%s%s\n", s.name.c_str(), run.name.empty() ? "" : " / ", run.name.c_str());
   if (!s.description.empty()) std::printf("  %s\n", s.description.c_str());
   std::printf("  %s, %.4g s at dt = %.4g s\n", scenario::describe_run(s).c_str(), s.duration, s.dt);
-  std::printf("  IAE %.5g   ISE %.5g", m.iae, m.ise);
-  if (m.overshoot_pct)
-    std::printf("   settling (2 %%) %s   overshoot %.3g %%",
-                seconds_or_dash(m.settling_time_2pct).c_str(), *m.overshoot_pct);
-  std::printf("\n");
-  if (m.settled && !*m.settled) std::printf("  not settled: %s\n", m.not_settled.c_str());
-  std::printf("  steady-state error %.3g %s (max %.3g in the last 10 %%)\n", m.steady_state_error,
-              position ? "m" : "m/s", m.max_tail_error);
-  std::printf("  tail p-p: e %.3g %s, v %.3g m/s, u %.3g N, F_hat %.3g N; e at %s\n",
-              m.tail_error_pp, position ? "m" : "m/s", m.tail_velocity_pp, m.tail_u_pp,
-              m.tail_f_hat_pp, hertz_or_dash(m.tail_error_frequency_hz).c_str());
-  std::printf("  effort: u RMS %.3g N, peak %.3g N, total variation %.3g N\n", m.u_rms, m.u_peak,
-              m.u_total_variation);
+  std::fputs(report::run_summary(m).c_str(), stdout);
   if (run.benchmark) std::fputs(sim::benchmark_summary(*run.benchmark).c_str(), stdout);
-  if (m.stalled) std::printf("  STALLED: %s\n", m.stall.c_str());
-  if (m.diverged) std::printf("  DIVERGED: %s\n", m.divergence.c_str());
   std::printf("  -> %s\n", run.dir.string().c_str());
 }
 

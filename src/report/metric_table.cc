@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 
 #include "util/decimal.h"
 #include "util/markdown_cell.h"
@@ -58,22 +59,23 @@ const std::vector<MetricSpec>& metric_table() {
   static const std::vector<MetricSpec> table = {
       {"tracked", "", "the signal the error is taken on: position (e = r_p - p) or velocity", "",
        K::text, kJson, &tracked},
-      {"iae", "e s", "integral of |e| over the run", "IAE", K::number, kShown | kReport,
-       &get<&Metrics::iae>},
-      {"ise", "e^2 s", "integral of e^2 over the run", "ISE", K::number, kShown | kReport,
-       &get<&Metrics::ise>},
+      {"iae", "e s", "integral of |e| over the run", "IAE", K::number,
+       kShown | kReport | kSummaryTracking, &get<&Metrics::iae>},
+      {"ise", "e^2 s", "integral of e^2 over the run", "ISE", K::number,
+       kShown | kReport | kSummaryTracking, &get<&Metrics::ise>},
       {"settling_time_2pct", "s",
        "end of the last excursion outside 2 % of the final reference, for a settled run "
        "(a step reference only)",
-       "settling 2 % (s)", K::optional_number, kShown | kReport, &get<&Metrics::settling_time_2pct>,
-       "not settled"},
+       "settling 2 % (s)", K::optional_number, kShown | kReport | kSummaryTracking,
+       &get<&Metrics::settling_time_2pct>, "not settled"},
       {"overshoot_pct", "%",
        "largest excursion past the final reference, % of it (a step reference only)",
-       "overshoot (%)", K::optional_number, kShown | kReport, &get<&Metrics::overshoot_pct>},
+       "overshoot (%)", K::optional_number, kShown | kReport | kSummaryTracking,
+       &get<&Metrics::overshoot_pct>},
       {"steady_state_error", "e", "mean |e| over the last 10 % of the run", "steady-state error",
-       K::number, kShown | kReport, &get<&Metrics::steady_state_error>},
+       K::number, kShown | kReport | kSummarySteady, &get<&Metrics::steady_state_error>},
       {"max_tail_error", "e", "largest |e| over the last 10 % of the run", "max tail error",
-       K::number, kShown | kReport, &get<&Metrics::max_tail_error>},
+       K::number, kShown | kReport | kSummarySteady, &get<&Metrics::max_tail_error>},
       {"steady_state_error_delayed", "e",
        "mean |r(t - Td) - y(t)| over the last 10 %: the error against the reference delayed "
        "by the transport delay, what a delay-free design can null",
@@ -84,25 +86,27 @@ const std::vector<MetricSpec>& metric_table() {
       {"settled", "",
        "inside the 2 % band from some row to the end and a quiet tail (a step reference only)", "",
        K::optional_flag, kEvery, &get<&Metrics::settled>},
-      {"not_settled", "", "why the run is not settled", "", K::text, kJson,
-       &text_when<&Metrics::not_settled, &not_settled>},
+      {"not_settled", "", "why the run is not settled", "not settled", K::text,
+       kJson | kSummaryVerdict, &text_when<&Metrics::not_settled, &not_settled>},
       {"tail_error_pp", "e", "peak-to-peak of e over the last 10 %", "tail e p-p", K::number,
-       kShown, &get<&Metrics::tail_error_pp>},
-      {"tail_velocity_pp", "m/s", "peak-to-peak of v over the last 10 %", "", K::number, kEvery,
-       &get<&Metrics::tail_velocity_pp>},
-      {"tail_u_pp", "N", "peak-to-peak of the command u over the last 10 %", "", K::number, kEvery,
-       &get<&Metrics::tail_u_pp>},
+       kShown | kSummaryTail, &get<&Metrics::tail_error_pp>},
+      {"tail_velocity_pp", "m/s", "peak-to-peak of v over the last 10 %", "", K::number,
+       kEvery | kSummaryTail, &get<&Metrics::tail_velocity_pp>},
+      {"tail_u_pp", "N", "peak-to-peak of the command u over the last 10 %", "", K::number,
+       kEvery | kSummaryTail, &get<&Metrics::tail_u_pp>},
       {"tail_f_hat_pp", "N", "peak-to-peak of the friction estimate F_hat over the last 10 %",
-       "tail F_hat p-p (N)", K::number, kShown, &get<&Metrics::tail_f_hat_pp>},
+       "tail F_hat p-p (N)", K::number, kShown | kSummaryTail, &get<&Metrics::tail_f_hat_pp>},
       {"tail_error_frequency_hz", "Hz",
        "dominant frequency of e over the last 10 % (Hann-windowed DFT peak, refined), none "
        "for an exactly constant tail",
-       "tail e (Hz)", K::optional_number, kShown, &get<&Metrics::tail_error_frequency_hz>},
+       "tail e (Hz)", K::optional_number, kShown | kSummaryTail,
+       &get<&Metrics::tail_error_frequency_hz>},
       {"u_rms", "N", "root mean square of the command u over the run", "u RMS (N)", K::number,
-       kShown | kReport, &get<&Metrics::u_rms>},
-      {"u_peak", "N", "largest |u| over the run", "", K::number, kEvery, &get<&Metrics::u_peak>},
-      {"u_total_variation", "N", "sum of |u_k - u_{k-1}| over the run", "", K::number, kEvery,
-       &get<&Metrics::u_total_variation>},
+       kShown | kReport | kSummaryEffort, &get<&Metrics::u_rms>},
+      {"u_peak", "N", "largest |u| over the run", "", K::number, kEvery | kSummaryEffort,
+       &get<&Metrics::u_peak>},
+      {"u_total_variation", "N", "sum of |u_k - u_{k-1}| over the run", "", K::number,
+       kEvery | kSummaryEffort, &get<&Metrics::u_total_variation>},
       {"peak_velocity", "m/s", "largest |v| over the run", "", K::number, kEvery,
        &get<&Metrics::peak_velocity>},
       {"breakaway_force", "N", "the largest break-away force of the rig's friction in the run", "",
@@ -113,12 +117,12 @@ const std::vector<MetricSpec>& metric_table() {
       {"stalled", "",
        "the rig has friction and the force on the body apart from it never exceeds break-away",
        "stalled", K::flag, kShown, &get<&Metrics::stalled>},
-      {"stall", "", "by how little the body stalled", "", K::text, kJson,
+      {"stall", "", "by how little the body stalled", "STALLED", K::text, kJson | kSummaryVerdict,
        &text_when<&Metrics::stall, &stalled>},
       {"diverged", "", "the run left its bounds and stopped early", "diverged", K::flag,
        kShown | kReport, &get<&Metrics::diverged>},
-      {"divergence", "", "which signal left its bounds, when and how", "", K::text, kJson,
-       &text_when<&Metrics::divergence, &diverged>},
+      {"divergence", "", "which signal left its bounds, when and how", "DIVERGED", K::text,
+       kJson | kSummaryVerdict, &text_when<&Metrics::divergence, &diverged>},
   };
   return table;
 }
@@ -189,6 +193,47 @@ std::string metrics_json(const Metrics& m) {
 
 namespace {
 
+// a value on a summary line: "-" never, a metric with none is left out (but for the
+// settling time of a run judged unsettled)
+std::optional<std::string> summary_value(const MetricSpec& spec, const Metrics& m) {
+  const MetricValue value = spec.value(m);
+  if (std::holds_alternative<std::monostate>(value) && !(spec.unjudged_cell && m.settled))
+    return std::nullopt;
+  std::string cell = table_cell(spec, m);
+  const std::string unit = metric_unit(spec, m.tracked);
+  if (std::holds_alternative<double>(value) && !unit.empty()) cell += " " + unit;
+  return cell;
+}
+
+}  // namespace
+
+std::string run_summary(const Metrics& m) {
+  static constexpr std::pair<MetricOutput, const char*> kLines[] = {
+      {kSummaryTracking, "tracking"},
+      {kSummarySteady, "steady state"},
+      {kSummaryTail, "tail"},
+      {kSummaryEffort, "effort"}};
+  std::string out;
+  for (const auto& [line, title] : kLines) {
+    std::string text;
+    for (const MetricSpec& spec : metric_table()) {
+      if (!(spec.outputs & line)) continue;
+      if (const auto value = summary_value(spec, m))
+        text += (text.empty() ? "" : ", ") + std::string(spec.name) + " " + *value;
+    }
+    if (!text.empty()) out += "  " + std::string(title) + ": " + text + "\n";
+  }
+  for (const MetricSpec& spec : metric_table()) {
+    if (!(spec.outputs & kSummaryVerdict)) continue;
+    const MetricValue value = spec.value(m);
+    if (const std::string* text = std::get_if<std::string>(&value))
+      out += "  " + std::string(spec.heading) + ": " + *text + "\n";
+  }
+  return out;
+}
+
+namespace {
+
 const char* kind_name(MetricKind kind) {
   switch (kind) {
     case MetricKind::number:
@@ -214,6 +259,8 @@ std::string outputs_text(unsigned outputs) {
   add(kColumns, "CSV columns");
   add(kTable, "tables");
   add(kReport, "report");
+  add(kSummaryTracking | kSummarySteady | kSummaryTail | kSummaryEffort | kSummaryVerdict,
+      "run summary");
   return text;
 }
 

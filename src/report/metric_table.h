@@ -30,6 +30,13 @@ enum MetricOutput : unsigned {
   kColumns = 1u << 1,  // the metric columns of comparison.csv and sweep.csv; --rank; claims
   kTable = 1u << 2,    // comparison.md and sweep.md
   kReport = 1u << 3,   // the report's per-experiment table
+  // the run summary `run` and `compare` print: a line each, "title: name value unit, ..."
+  kSummaryTracking = 1u << 4,  // "tracking"
+  kSummarySteady = 1u << 5,    // "steady state"
+  kSummaryTail = 1u << 6,      // "tail"
+  kSummaryEffort = 1u << 7,    // "effort"
+  kSummaryVerdict = 1u << 8,   // a text metric, when there, on a line of its own after its
+                               // heading ("DIVERGED: ...")
 };
 
 // A metric's value in one run: none, a number, a flag or text.
@@ -40,7 +47,8 @@ struct MetricSpec {
   const char* unit = "";     // SI; "e" stands for the tracked error's unit (m, or m/s in
                              // velocity mode); "" for flags, text and counts
   const char* meaning = "";  // one line
-  const char* heading = "";  // the column heading of comparison.md ("" when not in kTable)
+  const char* heading = "";  // the column heading of comparison.md, or the label of a
+                             // summary verdict line ("" when neither)
   MetricKind kind = MetricKind::number;
   unsigned outputs = 0;
   MetricValue (*value)(const Metrics&) = nullptr;
@@ -68,6 +76,9 @@ std::string csv_cell(const MetricValue& value);
 std::string table_cell(const MetricSpec& spec, const Metrics& m);
 // A number for claims: the value, 1/0 for a flag, NaN for none.
 double claim_value(const MetricValue& value);
+
+// The run summary's metric lines (kSummary*), each indented two spaces, '\n' ended.
+std::string run_summary(const Metrics& metrics);
 
 // metrics.json: one object, every metric the table writes there, in table order.
 std::string metrics_json(const Metrics& metrics);

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/cli_support.h"
@@ -25,9 +27,13 @@ TEST_F(Cli, RunWritesTraceMetricsAndScenarioRecord) {
   const fs::path out = dir_ / "run";
   const Result r = sliderlab("run " + kScenario + " --out '" + out.string() + "' --no-plot");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("IAE"), std::string::npos);
   const sim::Trace trace = report::read_trace_csv(out / "trace.csv");
   EXPECT_EQ(trace.rows.size(), 20000u);
+  // the summary prints metrics.json's IAE to four digits, in the error's unit times s
+  const double iae = nlohmann::json::parse(slurp(out / "metrics.json"))["iae"].get<double>();
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "tracking: iae %.4g m s, ", iae);
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
   EXPECT_NE(slurp(out / "metrics.json").find("\"diverged\": false"), std::string::npos);
   EXPECT_NE(slurp(out / "scenario.ini").find("mass = 5"), std::string::npos);
   const std::string header = slurp(out / "trace.csv").substr(0, 80);

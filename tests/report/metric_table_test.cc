@@ -54,10 +54,14 @@ TEST(MetricTable, NamesAreUniqueAndTheColumnsEndWithDiverged) {
     EXPECT_TRUE(seen.insert(spec.name).second) << spec.name;
     EXPECT_TRUE(spec.outputs & kJson) << spec.name << ": metrics.json holds every metric";
     EXPECT_EQ(find_metric(spec.name), &spec);
-    // a table column has a heading; text is for metrics.json only
-    EXPECT_EQ(std::string(spec.heading).empty(), !(spec.outputs & kTable)) << spec.name;
+    // a table column or a summary verdict has a heading; text is for metrics.json and the
+    // summary's verdict lines only, and only text has a verdict line
+    EXPECT_EQ(std::string(spec.heading).empty(), !(spec.outputs & (kTable | kSummaryVerdict)))
+        << spec.name;
     if (spec.kind == MetricKind::text) {
-      EXPECT_EQ(spec.outputs, unsigned(kJson)) << spec.name;
+      EXPECT_EQ(spec.outputs & ~unsigned(kSummaryVerdict), unsigned(kJson)) << spec.name;
+    } else {
+      EXPECT_FALSE(spec.outputs & kSummaryVerdict) << spec.name;
     }
     if (spec.outputs & kReport) {
       EXPECT_TRUE(spec.outputs & kColumns) << spec.name;
@@ -188,6 +192,42 @@ TEST(MetricTable, TheReferenceListsEveryMetric) {
     ++rows;
   }
   EXPECT_EQ(rows, static_cast<int>(metric_table().size()) + 2);
+}
+
+TEST(MetricTable, TheRunSummaryShowsItsMetricsInTheirUnits) {
+  const std::string summary = run_summary(distinct_metrics());
+  // velocity mode: the error is in m/s; each value at four digits, after its name
+  EXPECT_NE(summary.find("  tracking: iae 1.25 m/s s, ise 2.5 (m/s)^2 s, settling_time_2pct "
+                         "3.125 s, overshoot_pct 4.062 %\n"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("  effort: u_rms 1.1 N, u_peak 1.2 N, u_total_variation 1.3 N\n"),
+            std::string::npos)
+      << summary;
+  // every summary metric of a run with every value is on some line, nothing else is
+  for (const MetricSpec& spec : metric_table()) {
+    const bool listed =
+        (spec.outputs & (kSummaryTracking | kSummarySteady | kSummaryTail | kSummaryEffort)) != 0;
+    EXPECT_EQ(summary.find(" " + std::string(spec.name) + " ") != std::string::npos, listed)
+        << spec.name;
+  }
+  EXPECT_EQ(summary.find("DIVERGED"), std::string::npos);
+}
+
+TEST(MetricTable, TheRunSummarySaysWhyAndLeavesOutWhatIsNone) {
+  Metrics m = distinct_metrics();
+  m.settled = false;
+  m.not_settled = "the tail swings";
+  m.settling_time_2pct.reset();
+  m.tail_error_frequency_hz.reset();
+  m.diverged = true;
+  m.divergence = "|p| exceeded 10 m";
+  const std::string summary = run_summary(m);
+  EXPECT_NE(summary.find("settling_time_2pct not settled, "), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("tail_error_frequency_hz"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\n  not settled: the tail swings\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\n  DIVERGED: |p| exceeded 10 m\n"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("STALLED"), std::string::npos) << summary;
 }
 
 }  // namespace
