@@ -149,6 +149,7 @@ void MetricsAccumulator::add(const sim::TraceRow& row, double breakaway) {
   sum_squares_ += row.u * row.u;
   u_peak_ = std::max(u_peak_, std::abs(row.u));
   peak_velocity_ = std::max(peak_velocity_, std::abs(row.v));
+  peak_friction_estimate_ = std::max(peak_friction_estimate_, std::abs(row.F_hat));
   stall_.add(row, breakaway);
   if (rows_ == 0) settled_from_ = row.t;
   if (std::abs(e) > band_)
@@ -242,6 +243,7 @@ std::optional<Metrics> MetricsAccumulator::finish() {
   m.final_error = final_error_;
   m.u_peak = u_peak_;
   m.peak_velocity = peak_velocity_;
+  m.peak_friction_estimate = peak_friction_estimate_;
   m.u_total_variation = u_total_variation_;
   m.u_rms = std::sqrt(sum_squares_ / static_cast<double>(rows_));
   if (plan_.breakaway) stall_.apply(m);

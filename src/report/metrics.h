@@ -22,7 +22,8 @@
 //                       by a parabola through the peak bin and its neighbours (empty when
 //                       that residual is exactly zero or the tail has under 8 rows)
 // Effort over the whole run: u_rms = sqrt(mean u^2), u_peak = max |u|,
-//   u_total_variation = sum |u_k - u_{k-1}|; peak_velocity = max |v|.
+//   u_total_variation = sum |u_k - u_{k-1}|; peak_velocity = max |v|;
+//   peak_friction_estimate = max |F_hat| (an observer that ran away shows here).
 // settled (empty without a final step reference): the error stays inside the 2 % band
 //   from some row to the end AND the tail is quiet: tail p-p of e <= 2 % of |final
 //   reference| and tail p-p of u and of F_hat each <= kQuietForceFraction of the force
@@ -80,7 +81,8 @@ struct Metrics {
   double u_rms = 0;
   double u_peak = 0;
   double u_total_variation = 0;
-  double peak_velocity = 0;  // max |v| over the run, m/s
+  double peak_velocity = 0;           // max |v| over the run, m/s
+  double peak_friction_estimate = 0;  // max |F_hat| over the run, N
   // settling and stall
   std::optional<bool> settled;
   std::string not_settled;
@@ -153,7 +155,7 @@ class MetricsAccumulator : public sim::TraceSink {
   std::vector<double> recent_references_;  // the last lag references, a ring
   double previous_t_ = 0, previous_e_ = 0, previous_u_ = 0, last_reference_ = 0;
   double iae_ = 0, ise_ = 0, sum_squares_ = 0, u_peak_ = 0, u_total_variation_ = 0;
-  double peak_velocity_ = 0;
+  double peak_velocity_ = 0, peak_friction_estimate_ = 0;
   StallWatch stall_;
   long last_outside_ = -1;           // last row outside the band
   double settled_from_ = 0;          // t of the row after it (row 0's t when none)

@@ -41,6 +41,7 @@ Metrics distinct_metrics() {
   m.u_peak = 1.2;
   m.u_total_variation = 1.3;
   m.peak_velocity = 1.4;
+  m.peak_friction_estimate = 1.5;
   m.breakaway_force = 6;
   m.peak_applied_force = 7;
   m.stalled = false;
@@ -98,6 +99,7 @@ TEST(MetricTable, JsonHoldsEveryFieldAtItsOwnValue) {
   EXPECT_EQ(j["u_peak"], 1.2);
   EXPECT_EQ(j["u_total_variation"], 1.3);
   EXPECT_EQ(j["peak_velocity"], 1.4);
+  EXPECT_EQ(j["peak_friction_estimate"], 1.5);
   EXPECT_EQ(j["breakaway_force"], 6.0);
   EXPECT_EQ(j["peak_applied_force"], 7.0);
   EXPECT_EQ(j["stalled"], false);

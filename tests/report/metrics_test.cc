@@ -182,6 +182,15 @@ TEST(Metrics, PeakVelocityIsTheLargestSpeedEitherWay) {
   EXPECT_NEAR(m.peak_velocity, 0.4, kRounding);
 }
 
+TEST(Metrics, PeakFrictionEstimateIsTheLargestEstimateEitherWay) {
+  // F_hat = 2 e^{-t} - 3 (1 - e^{-t}) runs from +2 N towards -3 N: |F_hat| peaks at the
+  // last row, 3 - 5 e^{-t_last}, and never at the +2 N start
+  sim::Trace trace = position_trace(kUnitStep, [](double) { return 0.0; });
+  for (sim::TraceRow& row : trace.rows) row.F_hat = 5 * std::exp(-row.t) - 3;
+  const Metrics m = compute_metrics(trace, sim::TrackedSignal::position);
+  EXPECT_NEAR(m.peak_friction_estimate, 3 - 5 * std::exp(-trace.rows.back().t), kRounding);
+}
+
 TEST(Metrics, EmptyTraceHasZeroMetrics) {
   const Metrics m = compute_metrics(sim::Trace{}, sim::TrackedSignal::position);
   EXPECT_EQ(m.iae, 0.0);
