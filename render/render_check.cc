@@ -1,7 +1,6 @@
 #include "render/render_check.h"
 
 #include <algorithm>
-#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,9 +13,12 @@ namespace {
 namespace fs = std::filesystem;
 
 bool is_render_output(const fs::path& entry) {
-  static const std::regex frame_name(R"(frame_\d{6}\.png)");
   const std::string name = entry.filename().string();
-  return fs::is_regular_file(entry) && (name == kVideoName || std::regex_match(name, frame_name));
+  // frame_DDDDDD.png
+  const bool frame =
+      name.size() == 16 && name.rfind("frame_", 0) == 0 && name.compare(12, 4, ".png") == 0 &&
+      std::all_of(name.begin() + 6, name.begin() + 12, [](char c) { return c >= '0' && c <= '9'; });
+  return fs::is_regular_file(entry) && (name == kVideoName || frame);
 }
 
 }  // namespace

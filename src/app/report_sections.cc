@@ -1,10 +1,10 @@
 #include "app/report_sections.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "app/analyze.h"
@@ -22,6 +22,52 @@ namespace sliderlab::app {
 namespace fs = std::filesystem;
 namespace layout = report::layout;
 
+namespace {
+
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+// the length of a section or figure number, digits '.' digits, at text[at] (0: none)
+size_t section_number_length(const std::string& text, size_t at) {
+  size_t end = at;
+  while (end < text.size() && is_digit(text[end])) ++end;
+  if (end == at || end >= text.size() || text[end] != '.') return 0;
+  const size_t fraction = ++end;
+  while (end < text.size() && is_digit(text[end])) ++end;
+  return end == fraction ? 0 : end - at;
+}
+
+// the length of "Fig. N.N" or "Figs. N.N-N.N" (a hyphen or an en dash, spaces around it
+// allowed; the space after the dot optional) at text[at] (0: none)
+size_t figure_reference_length(const std::string& text, size_t at) {
+  if (text.compare(at, 3, "Fig") != 0) return 0;
+  size_t end = at + 3;
+  if (end < text.size() && text[end] == 's') ++end;
+  if (end >= text.size() || text[end] != '.') return 0;
+  ++end;
+  if (end < text.size() && text[end] == ' ') ++end;
+  const size_t first = section_number_length(text, end);
+  if (!first) return 0;
+  end += first;
+  size_t range = end;
+  const auto skip_spaces = [&] {
+    while (range < text.size() && std::isspace(static_cast<unsigned char>(text[range]))) ++range;
+  };
+  skip_spaces();
+  if (text.compare(range, 1, "-") == 0)
+    range += 1;
+  else if (text.compare(range, 3, "\u2013") == 0)
+    range += 3;
+  else
+    return end - at;
+  skip_spaces();
+  const size_t last = section_number_length(text, range);
+  return last ? range + last - at : end - at;
+}
+
+}  // namespace
+
 ScenarioHead scenario_head(const std::string& file_text) {
   ScenarioHead head;
   std::istringstream lines(file_text);
@@ -36,15 +82,18 @@ ScenarioHead scenario_head(const std::string& file_text) {
   }
   while (!head.comment.empty() && (head.comment.back() == '\r' || head.comment.back() == ' '))
     head.comment.pop_back();
-  std::smatch match;
-  if (std::regex_search(head.comment, match, std::regex(R"([Ss]ection ([0-9]+\.[0-9]+))")))
-    head.section = match[1];
-  const std::regex figure(R"(Figs?\. ?[0-9]+\.[0-9]+(\s*[-–]\s*[0-9]+\.[0-9]+)?)");
-  for (auto it = std::sregex_iterator(head.comment.begin(), head.comment.end(), figure);
-       it != std::sregex_iterator(); ++it) {
-    const std::string found = it->str();
+  const std::string& text = head.comment;
+  for (size_t at = 0; at < text.size() && head.section.empty(); ++at)
+    if ((text[at] == 'S' || text[at] == 's') && text.compare(at + 1, 7, "ection ") == 0)
+      if (const size_t length = section_number_length(text, at + 8))
+        head.section = text.substr(at + 8, length);
+  for (size_t at = 0; at < text.size(); ++at) {
+    const size_t length = figure_reference_length(text, at);
+    if (!length) continue;
+    const std::string found = text.substr(at, length);
     if (head.figures.find(found) == std::string::npos)
       head.figures += (head.figures.empty() ? "" : ", ") + found;
+    at += length - 1;
   }
   return head;
 }

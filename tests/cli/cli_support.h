@@ -38,6 +38,24 @@ inline std::string slurp(const fs::path& path) {
   return buffer.str();
 }
 
+// text with every `from` replaced by `to`
+inline std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// A thesis scenario's text for a copy in another folder: its rig by absolute path and
+// every `duration = ...` line set to the given seconds (shorter runs)
+inline std::string relocated_thesis_scenario(const std::string& stem, const std::string& duration) {
+  const std::string source = SLIDERLAB_SOURCE_DIR;
+  std::istringstream lines(slurp(source + "/scenarios/thesis/" + stem + ".ini"));
+  std::string text;
+  for (std::string line; std::getline(lines, line);)
+    text += (line.rfind("duration = ", 0) == 0 ? "duration = " + duration : line) + "\n";
+  return replace_all(text, "rig = ../../models", "rig = " + source + "/models");
+}
+
 // starts `args` (args[0] the program) as a child and returns its pid, for tests that
 // signal it or read its rusage
 inline pid_t spawn(std::vector<std::string> args) {

@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 
 #include "app/report.h"
 #include "app/runs.h"
@@ -35,12 +34,8 @@ class ReportCommand : public testing::CommandTest {
     const fs::path folder = dir_ / "scenarios";
     fs::create_directories(folder);
     for (const char* stem : {"4_2_pp", "4_1_step"}) {
-      std::string text =
-          slurp(fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis" / (std::string(stem) + ".ini"));
-      text = std::regex_replace(text, std::regex("rig = \\.\\./\\.\\./models"),
-                                "rig = " + SLIDERLAB_SOURCE_DIR + "/models");
-      text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 3");
-      std::ofstream(folder / (std::string(stem) + ".ini")) << text;
+      std::ofstream(folder / (std::string(stem) + ".ini"))
+          << testing::relocated_thesis_scenario(stem, "3");
     }
     std::ofstream(folder / "report_sweeps.cfg") << sweeps;
     return folder;
@@ -105,12 +100,8 @@ TEST_F(ReportCommand, ClaimsReadTheMetricsCompareMeasured) {
   const fs::path folder = dir_ / "thesis";
   fs::create_directories(folder);
   for (const char* stem : {"4_5_step_disturbance", "4_8_sine_disturbance"}) {
-    std::string text =
-        slurp(fs::path(SLIDERLAB_SOURCE_DIR) / "scenarios/thesis" / (std::string(stem) + ".ini"));
-    text = std::regex_replace(text, std::regex("rig = \\.\\./\\.\\./models"),
-                              "rig = " + SLIDERLAB_SOURCE_DIR + "/models");
-    text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 4");
-    std::ofstream(folder / (std::string(stem) + ".ini")) << text;
+    std::ofstream(folder / (std::string(stem) + ".ini"))
+        << testing::relocated_thesis_scenario(stem, "4");
   }
   app::ComparedMetrics compared;
   size_t compare_cases_run = 0;
@@ -239,9 +230,9 @@ TEST_F(ReportCommand, AnInterruptedReportLeavesTheFolderAsItWas) {
 // a key the run does not read: compare, the sweep and analyze each notice it
 fs::path with_unused_key(const fs::path& folder) {
   const fs::path file = folder / "4_1_step.ini";
-  std::string text = slurp(file);
-  text = std::regex_replace(text, std::regex("\nshape = step\n"), "\nshape = step\nperiod = 3\n");
-  std::ofstream(file) << text;
+  const std::string text = slurp(file);  // read before the stream truncates the file
+  std::ofstream(file) << testing::replace_all(text, "\nshape = step\n",
+                                              "\nshape = step\nperiod = 3\n");
   return file;
 }
 

@@ -23,6 +23,14 @@ TEST(ScenarioHead, SectionAndFiguresFromTheLeadingComment) {
   EXPECT_EQ(none.figures, "");
 }
 
+TEST(ScenarioHead, FigureRangesTakeAHyphenOrAnEnDashAndNoSpaceAfterTheDot) {
+  const ScenarioHead head = scenario_head(
+      "# Section 3.2 first, then section 4.1. Figs. 4.6\u20134.12, Fig.4.5, Figs. 4.1 - 4.3,\n"
+      "# Fig. 7 and Figure 8.1 are no references.\n");
+  EXPECT_EQ(head.section, "3.2");
+  EXPECT_EQ(head.figures, "Figs. 4.6\u20134.12, Fig.4.5, Figs. 4.1 - 4.3");
+}
+
 TEST(ScenarioHead, EveryThesisFileNamesItsSectionAndFigures) {
   for (const char* stem :
        {"4_1_step", "4_2_pp", "4_5_step_disturbance", "4_9_time_varying", "4_11_velocity"}) {

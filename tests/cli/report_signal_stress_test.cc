@@ -18,7 +18,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -57,11 +56,8 @@ class ReportStops : public testing::CommandTest {
   fs::path folder() {
     const fs::path scenarios = dir_ / "scenarios";
     fs::create_directories(scenarios);
-    std::string text = testing::slurp(SLIDERLAB_SOURCE_DIR + "/scenarios/thesis/4_1_step.ini");
-    text = std::regex_replace(text, std::regex("rig = \\.\\./\\.\\./models"),
-                              "rig = " + SLIDERLAB_SOURCE_DIR + "/models");
-    text = std::regex_replace(text, std::regex("\nduration = [^\n]*"), "\nduration = 1");
-    std::ofstream(scenarios / "4_1_step.ini") << text;
+    std::ofstream(scenarios / "4_1_step.ini")
+        << testing::relocated_thesis_scenario("4_1_step", "1");
     return scenarios;
   }
   pid_t start(const fs::path& scenarios, const fs::path& out) {

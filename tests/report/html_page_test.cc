@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <regex>
 #include <stdexcept>
 
 namespace sliderlab::report {
@@ -113,7 +112,11 @@ TEST(HtmlPage, LinksAreRelativeAndReadBackExactly) {
   // nothing fetched from elsewhere: no scheme, no protocol-relative URL, no import
   for (const std::string& link : links)
     EXPECT_TRUE(link.front() == '#' || is_relative_link(link)) << link;
-  EXPECT_FALSE(std::regex_search(html, std::regex(R"(https?:|//[a-z]|@import|url\()")));
+  for (const char* fetch : {"http:", "https:", "@import", "url("})
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  for (size_t at = html.find("//"); at != std::string::npos; at = html.find("//", at + 1))
+    EXPECT_FALSE(at + 2 < html.size() && html[at + 2] >= 'a' && html[at + 2] <= 'z')
+        << html.substr(at, 20);
   // every fragment names a section on the page
   for (const std::string& link : links)
     if (link.front() == '#') {

@@ -7,12 +7,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -54,21 +55,45 @@ struct Key {
   std::string colour, title;
 };
 
+// the text between `before` at `at` and the next `until`, advancing `at` past it; nullopt
+// when `before` does not start there
+std::optional<std::string> field(const std::string& text, size_t& at, const std::string& before,
+                                 char until) {
+  if (text.compare(at, before.size(), before) != 0) return std::nullopt;
+  const size_t start = at + before.size();
+  const size_t end = text.find(until, start);
+  if (end == std::string::npos || end == start) return std::nullopt;
+  at = end + 1;
+  return text.substr(start, end - start);
+}
+
+// every "keyentry with lines lw 2 dt D lc rgb 'COLOUR' title 'TITLE'" of the script
 std::vector<Key> keys_of(const std::string& script) {
-  static const std::regex key("keyentry with lines lw 2 dt (\\d) lc rgb '([^']+)' title '([^']+)'");
+  const std::string entry = "keyentry with lines lw 2 dt ";
   std::vector<Key> keys;
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), key);
-       it != std::sregex_iterator(); ++it)
-    keys.push_back({std::stoi((*it)[1]), (*it)[2], (*it)[3]});
+  for (size_t at = script.find(entry); at != std::string::npos; at = script.find(entry, at)) {
+    size_t next = at;
+    const auto dash = field(script, next, entry, ' ');
+    const auto colour = dash ? field(script, next, "lc rgb '", '\'') : std::nullopt;
+    const auto title = colour ? field(script, next, " title '", '\'') : std::nullopt;
+    if (title && dash->size() == 1 && std::isdigit(static_cast<unsigned char>((*dash)[0])))
+      keys.push_back({std::stoi(*dash), *colour, *title});
+    at = next > at ? next : at + 1;
+  }
   return keys;
 }
 
+// every "set yrange [LOW:HIGH]" of the script
 std::vector<std::pair<double, double>> y_ranges(const std::string& script) {
-  static const std::regex range("set yrange \\[([^:]+):([^\\]]+)\\]");
+  const std::string command = "set yrange [";
   std::vector<std::pair<double, double>> out;
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), range);
-       it != std::sregex_iterator(); ++it)
-    out.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  for (size_t at = script.find(command); at != std::string::npos; at = script.find(command, at)) {
+    size_t next = at;
+    const auto low = field(script, next, command, ':');
+    const auto high = low ? field(script, --next, ":", ']') : std::nullopt;
+    if (high) out.push_back({std::stod(*low), std::stod(*high)});
+    at = next > at ? next : at + 1;
+  }
   return out;
 }
 
@@ -163,12 +188,15 @@ TEST_F(PlotScript, DataIsDecimatedToThePlotWidth) {
 TEST_F(PlotScript, LegendsSitRightOfThePlotArea) {
   const PlotLayout layout;
   const std::string s = script(sim::TrackedSignal::position, layout);
-  static const std::regex key_at("set key at screen ([0-9.]+),");
+  const std::string key_at = "set key at screen ";
   const double right = static_cast<double>(layout.left + layout.plot_width()) / layout.width;
   int keys = 0;
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), key_at); it != std::sregex_iterator();
-       ++it, ++keys)
-    EXPECT_GT(std::stod((*it)[1]), right);
+  for (size_t at = s.find(key_at); at != std::string::npos; at = s.find(key_at, at + 1), ++keys) {
+    size_t next = at;
+    const auto x = field(s, next, key_at, ',');
+    ASSERT_TRUE(x) << s.substr(at, 40);
+    EXPECT_GT(std::stod(*x), right);
+  }
   EXPECT_EQ(keys, 4);
 }
 
