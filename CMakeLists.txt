@@ -32,10 +32,12 @@ endif()
 set(sliderlab_sanitizer_flags -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
 if(SLIDERLAB_SANITIZE)
-  # -O1 after the build type's flags: fast enough for the whole suite; -g1 (line tables)
-  # gives the reports file:line at a fraction of the compile time of -g
-  add_compile_options(${sliderlab_sanitizer_flags} -O1 -g1
-                      # GCC warns falsely on instrumented code (libstdc++'s regex at -O1)
+  # -Og after the build type's flags: instrumented code compiles in half -O1's time (a
+  # GoogleTest file 7 s against 16 s, nlohmann::json users 11 s against 26 s) and runs the
+  # suite in about the same; -g1 (line tables) gives the reports file:line at a fraction
+  # of the compile time of -g
+  add_compile_options(${sliderlab_sanitizer_flags} -Og -g1
+                      # GCC warns falsely on instrumented code
                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(${sliderlab_sanitizer_flags})
 endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds everything with AddressSanitizer + UBSan into build-asan/ (-O1 -g) and runs the
+# Builds everything with AddressSanitizer + UBSan into build-asan/ (-Og -g1) and runs the
 # whole test suite there. Any finding aborts the test that made it; Mesa's own leaks are
 # suppressed by tests/sanitizers/lsan.supp. Arguments go to ctest (e.g. -R friction).
 set -euo pipefail
