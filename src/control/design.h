@@ -48,6 +48,7 @@ struct DesignObjective {
   // canonical '+'-joined text that parse() reads back ("step" when nothing is set)
   std::string to_string() const;
   int condition_count() const;  // interpolation conditions beyond T(0) = 1
+  bool operator==(const DesignObjective&) const = default;
 };
 
 struct LoopDesignSpec {
@@ -57,6 +58,7 @@ struct LoopDesignSpec {
   // free parameters of denQ = s^n + alpha[0] s^{n-1} + ... + alpha[n-1], n = conditions - 1
   // (the thesis' alpha4, alpha5)
   std::vector<double> q_denominator;
+  bool operator==(const LoopDesignSpec&) const = default;  // every field: a design's inputs
 };
 
 struct InterpolationResidual {

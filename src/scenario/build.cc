@@ -90,13 +90,7 @@ std::unique_ptr<control::FrictionEstimator> make_observer(const Scenario& s) {
 namespace {
 
 bool same_request(const DesignedLoop& a, const DesignedLoop& b) {
-  const control::DesignObjective& x = a.spec.objective;
-  const control::DesignObjective& y = b.spec.objective;
-  return a.loop == b.loop && a.through_velocity_loop == b.through_velocity_loop &&
-         a.spec.K == b.spec.K && a.spec.delay == b.spec.delay &&
-         a.spec.q_denominator == b.spec.q_denominator && x.ramp_tracking == y.ramp_tracking &&
-         x.reject_constant == y.reject_constant && x.reject_ramp == y.reject_ramp &&
-         x.reject_sine_frequency == y.reject_sine_frequency;
+  return a.loop == b.loop && a.through_velocity_loop == b.through_velocity_loop && a.spec == b.spec;
 }
 
 }  // namespace
